@@ -1,0 +1,3 @@
+# A known person has been out of view for longer than the tracker's leave timeout.
+std_msgs/Header header         # stamp of the last image the person was seen in
+Person person
