@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(iana_msgs)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+  actionlib_msgs geometry_msgs message_generation sensor_msgs std_msgs)
 
 file(GLOB _msg_files RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
 file(GLOB _srv_files RELATIVE ${PROJECT_SOURCE_DIR}/srv ${PROJECT_SOURCE_DIR}/srv/*.srv)
@@ -10,9 +10,9 @@ file(GLOB _action_files RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOURCE_D
 add_message_files(FILES ${_msg_files})
 add_service_files(FILES ${_srv_files})
 add_action_files(FILES ${_action_files})
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime sensor_msgs std_msgs)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -37,7 +37,9 @@ if(CATKIN_ENABLE_TESTING)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gen/iana_msgs_type_list.h "${_type_list}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gen/iana_msgs_includes.h "${_includes}")
   add_executable(msg_echo_cpp EXCLUDE_FROM_ALL test/msg_echo_cpp.cpp)
-  target_include_directories(msg_echo_cpp PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/test_gen)
+  target_compile_definitions(msg_echo_cpp PRIVATE
+    IANA_MSGS_INCLUDES="${CMAKE_CURRENT_BINARY_DIR}/test_gen/iana_msgs_includes.h"
+    IANA_MSGS_TYPE_LIST="${CMAKE_CURRENT_BINARY_DIR}/test_gen/iana_msgs_type_list.h")
   target_link_libraries(msg_echo_cpp ${roscpp_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(msg_echo_cpp ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests msg_echo_cpp)

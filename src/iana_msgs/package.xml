@@ -2,7 +2,7 @@
 <package format="2">
   <name>iana_msgs</name>
   <version>0.1.0</version>
-  <description>The one interface package of IANA: every message, service and action the IANA nodes exchange.</description>
+  <description>Every message, service and action the IANA nodes exchange.</description>
   <maintainer email="iana@example.org">IANA developers</maintainer>
   <license>BSD-3-Clause</license>
 
