@@ -30,3 +30,15 @@ def test_python_types_import_and_constants():
     assert len(msg.FaceVector().vector) == 128
     assert msg.ExploreResult.NO_FRONTIERS_LEFT == 2
     assert msg.Task.INTERRUPTED == 2
+
+
+@pytest.mark.parametrize('path', DEFINITIONS, ids=lambda p: p.name)
+def test_rosmsg_show_prints_the_fields(path):
+    import subprocess
+    tool = {'.msg': 'rosmsg', '.srv': 'rossrv', '.action': 'rosmsg'}[path.suffix]
+    name = 'iana_msgs/' + path.stem + ('Goal' if path.suffix == '.action' else '')
+    proc = subprocess.run([tool, 'show', name], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    first_field = next(line.split('#')[0].split()[1] for line in path.read_text(encoding='utf-8').splitlines()
+                       if line.split('#')[0].strip() and '=' not in line.split('#')[0] and not line.startswith('---'))
+    assert first_field in proc.stdout, proc.stdout
