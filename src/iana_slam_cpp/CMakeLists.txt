@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.10)
+project(iana_slam_cpp)
+
+add_compile_options(-std=c++17 -O2 -Wall -Wextra)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp sensor_msgs nav_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs map_msgs iana_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES iana_slam_core
+  CATKIN_DEPENDS roscpp sensor_msgs nav_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs map_msgs iana_msgs
+  DEPENDS EIGEN3 ZLIB)
+
+include_directories(include ${EIGEN3_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS})
+
+# ROS-free core: no catkin include directories on purpose.
+add_library(iana_slam_core
+  src/slam/range_scan.cpp
+  src/slam/likelihood_field.cpp
+  src/slam/scan_matcher.cpp
+  src/slam/pose_graph.cpp
+  src/slam/occupancy_grid.cpp
+  src/slam/map_io.cpp
+  src/slam/slam_system.cpp
+  src/io/carmen_log.cpp
+  src/io/relation_metric.cpp)
+target_link_libraries(iana_slam_core ${ZLIB_LIBRARIES})
+
+add_executable(slam_offline src/tools/slam_offline_main.cpp)
+target_link_libraries(slam_offline iana_slam_core)
+add_executable(slam_eval src/tools/slam_eval_main.cpp)
+target_link_libraries(slam_eval iana_slam_core)
+
+install(TARGETS iana_slam_core slam_offline slam_eval
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

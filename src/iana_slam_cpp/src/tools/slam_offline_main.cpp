@@ -1,0 +1,105 @@
+// slam_offline: runs the SLAM core over a CARMEN log and writes the robot pose of every scan
+// ("ipc_timestamp x y theta", map frame) and the final map (map_server PGM + YAML).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "iana_slam_cpp/io/carmen_log.h"
+#include "iana_slam_cpp/slam/map_io.h"
+#include "iana_slam_cpp/slam/slam_system.h"
+
+using iana_slam_cpp::io::LaserRecord;
+namespace slam = iana_slam_cpp::slam;
+
+namespace {
+
+void Usage() {
+  std::fprintf(stderr,
+               "usage: slam_offline --log FILE[.gz] [--trajectory OUT.txt] [--map OUT_PREFIX] [--quiet]\n"
+               "  FILE: CARMEN log with FLASER or ROBOTLASER1 lines (gzip or plain)\n");
+}
+
+void Progress(size_t done, size_t total) {
+  const int width = 40;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu", filled, "########################################", width - filled, "",
+               done, total);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log, trajectory, map_prefix;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--log" && i + 1 < argc) log = argv[++i];
+    else if (a == "--trajectory" && i + 1 < argc) trajectory = argv[++i];
+    else if (a == "--map" && i + 1 < argc) map_prefix = argv[++i];
+    else if (a == "--quiet") quiet = true;
+    else {
+      Usage();
+      return 2;
+    }
+  }
+  if (log.empty()) {
+    Usage();
+    return 2;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<LaserRecord> records;
+  iana_slam_cpp::io::CarmenLogStats log_stats;
+  std::string error;
+  if (!iana_slam_cpp::io::ReadCarmenLog(log, [&](const LaserRecord& r) { records.push_back(r); }, &log_stats,
+                                        &error)) {
+    std::fprintf(stderr, "slam_offline: %s\n", error.c_str());
+    return 1;
+  }
+  if (records.empty()) {
+    std::fprintf(stderr, "slam_offline: %s has no FLASER/ROBOTLASER1 messages\n", log.c_str());
+    return 1;
+  }
+  if (log_stats.malformed > 0) {
+    std::fprintf(stderr, "slam_offline: skipped %zu malformed lines\n", log_stats.malformed);
+  }
+  slam::SlamSystem system{slam::SlamOptions()};
+  const bool bar = !quiet && isatty(STDERR_FILENO);
+  for (size_t i = 0; i < records.size(); ++i) {
+    const LaserRecord& r = records[i];
+    system.AddScan(r.time, r.scan, r.odom, r.laser_offset);
+    if (bar && (i % 50 == 0 || i + 1 == records.size())) Progress(i + 1, records.size());
+  }
+  system.Finish();
+  if (bar) std::fprintf(stderr, "\n");
+  if (!trajectory.empty()) {
+    FILE* f = std::fopen(trajectory.c_str(), "w");
+    if (f == nullptr) {
+      std::fprintf(stderr, "slam_offline: cannot write %s\n", trajectory.c_str());
+      return 1;
+    }
+    for (size_t i = 0; i < records.size(); ++i) {
+      const slam::Pose2 p = system.ScanPose(i);
+      std::fprintf(f, "%s %.6f %.6f %.6f\n", records[i].ipc_timestamp.c_str(), p.x, p.y, p.theta);
+    }
+    std::fclose(f);
+  }
+  if (!map_prefix.empty()) {
+    if (!slam::SaveMap(system.BuildMap(), map_prefix, &error)) {
+      std::fprintf(stderr, "slam_offline: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& s = system.statistics();
+  std::printf("scans %zu nodes %zu submaps %zu loop_searches %zu loop_closures %zu optimizations %zu "
+              "odometry_only %zu submap_memory_MB %.1f\n",
+              s.scans, s.nodes, s.submaps, s.loop_searches, s.loop_closures, s.optimizations, s.odometry_only_scans,
+              system.SubmapMemoryBytes() / 1e6);
+  std::printf("wall time %.2f s\n", wall);
+  return 0;
+}
