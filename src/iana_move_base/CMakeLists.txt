@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(iana_move_base)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  actionlib geometry_msgs move_base_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# ROS-free core: costmap layers, global planner, DWA, recoveries.
+add_library(${PROJECT_NAME}_core
+  src/costmap/inflation.cpp
+  src/costmap/layered_costmap.cpp
+  src/planning/global_planner.cpp
+  src/planning/dwa_planner.cpp
+  src/recovery/recovery_sequence.cpp)
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(_t inflation layered_costmap)
+    catkin_add_gtest(${_t}_test src/costmap/${_t}_test.cpp test/gtest_main.cpp)
+    target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
+  endforeach()
+  foreach(_t global_planner dwa_planner)
+    catkin_add_gtest(${_t}_test src/planning/${_t}_test.cpp test/gtest_main.cpp)
+    target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
+  endforeach()
+  catkin_add_gtest(recovery_sequence_test src/recovery/recovery_sequence_test.cpp test/gtest_main.cpp)
+  target_link_libraries(recovery_sequence_test ${PROJECT_NAME}_core)
+endif()

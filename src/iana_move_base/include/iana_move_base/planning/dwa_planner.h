@@ -1,0 +1,79 @@
+// Dynamic Window Approach local planner for a differential-drive (non-holonomic) base: samples (v, w)
+// reachable within one control period, forward-simulates each arc and scores it against the local costmap
+// and the global plan (Fox, Burgard, Thrun 1997; scoring as in ROS dwa_local_planner).
+#ifndef IANA_MOVE_BASE_PLANNING_DWA_PLANNER_H_
+#define IANA_MOVE_BASE_PLANNING_DWA_PLANNER_H_
+
+#include <string>
+#include <vector>
+
+#include "iana_move_base/costmap/grid.h"
+#include "iana_move_base/planning/global_planner.h"
+
+namespace iana_move_base {
+
+struct Pose2 {
+  double x = 0.0, y = 0.0, yaw = 0.0;  // [m, m, rad]
+};
+
+struct DwaConfig {
+  // Kobuki limits (kobuki: 0.7 m/s, ~3 rad/s hardware; turtlebot caps at 0.5 m/s).
+  double max_vel_x = 0.5;        // [m/s]
+  double min_vel_x = 0.0;        // [m/s] no reversing: the lidar is the only sensor behind the robot
+  double max_vel_theta = 2.0;    // [rad/s]
+  double min_in_place_vel_theta = 0.4;  // [rad/s] slower in-place turns do not overcome Kobuki's friction
+  double acc_lim_x = 1.0;        // [m/s^2]
+  double acc_lim_theta = 2.0;    // [rad/s^2]
+  double sim_time = 1.5;         // [s] forward simulation horizon
+  double sim_granularity = 0.025;  // [m] spacing of the collision checks along an arc
+  int vx_samples = 6;
+  int vth_samples = 20;
+  double control_period = 0.1;   // [s] the dynamic window spans what is reachable in one period
+  // Score = path_distance_bias * d_path [m] + goal_distance_bias * d_goal [m] + occdist_scale * max cost.
+  double path_distance_bias = 32.0;
+  double goal_distance_bias = 24.0;
+  double occdist_scale = 0.02;
+  double forward_point_distance = 0.325;  // [m] the goal distance is scored at this point ahead of the robot
+  double xy_goal_tolerance = 0.08;    // [m]
+  double yaw_goal_tolerance = 0.15;   // [rad]
+  double stopped_vel_trans = 0.05;    // [m/s] slower counts as stopped (before turning to the goal yaw)
+};
+
+struct Velocity {
+  double v = 0.0;  // [m/s]
+  double w = 0.0;  // [rad/s]
+};
+
+struct DwaResult {
+  bool ok = false;
+  std::string error;
+  Velocity cmd;
+  bool goal_reached = false;  // within both tolerances: the caller stops and reports success
+  bool rotating_to_goal = false;  // within xy tolerance, turning in place to the goal yaw
+  int evaluated = 0;
+  int collision_free = 0;
+  std::vector<Pose2> best_trajectory;
+};
+
+class DwaPlanner {
+ public:
+  explicit DwaPlanner(const DwaConfig& config) : config_(config) {}
+  // One control step. `plan` is the global plan in the costmap's frame; `goal_yaw` [rad] the final heading.
+  DwaResult ComputeVelocity(const CostGrid& costmap, const Pose2& pose, const Velocity& current,
+                            const std::vector<Point2>& plan, double goal_yaw);
+  // Forward-simulates (v, w) from `pose` for sim_time; false if any pose lands on a cell >= kInscribed
+  // or outside the costmap. max_cost gets the highest cell cost met.
+  bool Simulate(const CostGrid& costmap, const Pose2& pose, const Velocity& vel, std::vector<Pose2>* traj,
+                int* max_cost) const;
+  // Forgets the latched "goal position reached" state (new goal).
+  void Reset() { xy_reached_ = false; }
+  const DwaConfig& config() const { return config_; }
+
+ private:
+  DwaConfig config_;
+  bool xy_reached_ = false;
+};
+
+}  // namespace iana_move_base
+
+#endif  // IANA_MOVE_BASE_PLANNING_DWA_PLANNER_H_

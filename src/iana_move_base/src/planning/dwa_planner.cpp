@@ -1,0 +1,176 @@
+#include "iana_move_base/planning/dwa_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace iana_move_base {
+
+namespace {
+
+double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// Distance [m] from p to the polyline plan[first..last].
+double DistanceToPolyline(const std::vector<Point2>& plan, size_t first, size_t last, double px, double py) {
+  double best = std::numeric_limits<double>::infinity();
+  if (first == last) return std::hypot(plan[first].x - px, plan[first].y - py);
+  for (size_t i = first; i < last; ++i) {
+    const double ax = plan[i].x, ay = plan[i].y, bx = plan[i + 1].x, by = plan[i + 1].y;
+    const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+    double t = l2 > 0.0 ? ((px - ax) * dx + (py - ay) * dy) / l2 : 0.0;
+    t = std::max(0.0, std::min(1.0, t));
+    best = std::min(best, std::hypot(ax + t * dx - px, ay + t * dy - py));
+  }
+  return best;
+}
+
+}  // namespace
+
+bool DwaPlanner::Simulate(const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
+                          std::vector<Pose2>* traj, int* max_cost) const {
+  const GridGeometry& g = costmap.geometry;
+  const double T = config_.sim_time;
+  // Check often enough in both distance (sim_granularity) and heading (0.1 rad, dwa's angular granularity).
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(vel.v) * T / config_.sim_granularity,
+                                                                    std::fabs(vel.w) * T / 0.1))));
+  const double dt = T / steps;
+  Pose2 p = pose;
+  traj->clear();
+  traj->push_back(p);
+  *max_cost = 0;
+  int mx, my;
+  if (!g.WorldToMap(p.x, p.y, &mx, &my)) return false;
+  // Starting inside the inscribed zone (someone stepped up to the robot) must not freeze it: then the arc
+  // may cross inscribed cells, but never lethal ones.
+  const bool escaping = costmap.At(mx, my) >= kInscribed;
+  for (int i = 0; i < steps; ++i) {
+    // Exact arc integration, so that long steps do not cut corners.
+    if (std::fabs(vel.w) > 1e-9) {
+      const double r = vel.v / vel.w, yaw1 = p.yaw + vel.w * dt;
+      p.x += r * (std::sin(yaw1) - std::sin(p.yaw));
+      p.y -= r * (std::cos(yaw1) - std::cos(p.yaw));
+      p.yaw = yaw1;
+    } else {
+      p.x += vel.v * dt * std::cos(p.yaw);
+      p.y += vel.v * dt * std::sin(p.yaw);
+    }
+    traj->push_back(p);
+    if (!g.WorldToMap(p.x, p.y, &mx, &my)) return false;
+    const uint8_t c = costmap.At(mx, my);
+    if (c == kLethal || c == kUnknown || (c == kInscribed && !escaping)) return false;
+    *max_cost = std::max(*max_cost, static_cast<int>(c));
+  }
+  return true;
+}
+
+DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose, const Velocity& current,
+                                      const std::vector<Point2>& plan, double goal_yaw) {
+  DwaResult result;
+  if (plan.empty()) {
+    result.error = "empty plan";
+    return result;
+  }
+  const Point2 goal = plan.back();
+  const double dt = config_.control_period;
+  const double goal_dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
+  if (goal_dist <= config_.xy_goal_tolerance) xy_reached_ = true;  // latched: no re-approach on drift
+
+  if (xy_reached_) {
+    result.ok = true;
+    result.rotating_to_goal = true;
+    if (std::fabs(current.v) > config_.stopped_vel_trans) {
+      result.cmd.v = std::max(0.0, std::fabs(current.v) - config_.acc_lim_x * dt);  // brake first
+      return result;
+    }
+    const double err = Wrap(goal_yaw - pose.yaw);
+    if (std::fabs(err) <= config_.yaw_goal_tolerance) {
+      result.goal_reached = true;
+      return result;
+    }
+    // Fastest turn that can still stop at the goal yaw: w = sqrt(2 a |err|), not overshooting in one period.
+    double w = std::sqrt(2.0 * config_.acc_lim_theta * std::fabs(err));
+    w = std::min(w, std::fabs(err) / dt);  // no overshoot within one control period
+    w = std::min(w, config_.max_vel_theta);
+    const double reachable = (current.w * err > 0.0 ? std::fabs(current.w) : 0.0) + config_.acc_lim_theta * dt;
+    w = std::min(w, std::max(reachable, config_.min_in_place_vel_theta));
+    w = std::max(w, config_.min_in_place_vel_theta);
+    result.cmd.w = err > 0 ? w : -w;
+    return result;
+  }
+
+  // The part of the plan the local planner works on: from the closest point to the first point that
+  // leaves the local costmap.
+  size_t closest = 0;
+  double closest_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const double d = std::hypot(plan[i].x - pose.x, plan[i].y - pose.y);
+    if (d < closest_d) {
+      closest_d = d;
+      closest = i;
+    }
+  }
+  size_t local_goal = closest;
+  const double margin = 2.0 * costmap.geometry.resolution;
+  for (size_t i = closest; i < plan.size(); ++i) {
+    int mx, my;
+    GridGeometry inner = costmap.geometry;
+    inner.origin_x += margin;
+    inner.origin_y += margin;
+    inner.width -= 4;
+    inner.height -= 4;
+    if (!inner.WorldToMap(plan[i].x, plan[i].y, &mx, &my)) break;
+    local_goal = i;
+  }
+  const Point2 lg = plan[local_goal];
+  const bool goal_is_local = local_goal + 1 == plan.size();
+
+  const double v_lo = std::max(config_.min_vel_x, current.v - config_.acc_lim_x * dt);
+  const double v_hi = std::min(config_.max_vel_x, current.v + config_.acc_lim_x * dt);
+  const double w_lo = std::max(-config_.max_vel_theta, current.w - config_.acc_lim_theta * dt);
+  const double w_hi = std::min(config_.max_vel_theta, current.w + config_.acc_lim_theta * dt);
+  const int nv = std::max(1, config_.vx_samples), nw = std::max(1, config_.vth_samples);
+  double best_score = std::numeric_limits<double>::infinity();
+  std::vector<Pose2> traj;
+  for (int iv = 0; iv < nv; ++iv) {
+    const double v = nv == 1 ? v_hi : v_lo + (v_hi - v_lo) * iv / (nv - 1);
+    for (int iw = 0; iw <= nw; ++iw) {
+      // The extra sample iw == nw is w = 0: driving straight must always be a candidate.
+      double w = iw == nw ? 0.0 : (nw == 1 ? w_hi : w_lo + (w_hi - w_lo) * iw / (nw - 1));
+      if (iw == nw && (w_lo > 0.0 || w_hi < 0.0)) continue;
+      if (std::fabs(v) < 1e-3) {
+        if (std::fabs(w) < 1e-3) continue;  // standing still makes no progress
+        if (std::fabs(w) < config_.min_in_place_vel_theta) continue;
+      }
+      ++result.evaluated;
+      int max_cost = 0;
+      if (!Simulate(costmap, pose, {v, w}, &traj, &max_cost)) continue;
+      ++result.collision_free;
+      const Pose2& end = traj.back();
+      const double d_path = DistanceToPolyline(plan, closest, local_goal, end.x, end.y);
+      double fx = end.x, fy = end.y;
+      // Scoring the goal distance a little ahead of the robot rewards facing the path; near the final goal
+      // it would reward overshooting, so there the end point itself is used.
+      if (!(goal_is_local && std::hypot(lg.x - end.x, lg.y - end.y) < config_.forward_point_distance)) {
+        fx += config_.forward_point_distance * std::cos(end.yaw);
+        fy += config_.forward_point_distance * std::sin(end.yaw);
+      }
+      const double d_goal = std::hypot(lg.x - fx, lg.y - fy);
+      const double score = config_.path_distance_bias * d_path + config_.goal_distance_bias * d_goal +
+                           config_.occdist_scale * max_cost;
+      if (score < best_score) {
+        best_score = score;
+        result.cmd = {v, w};
+        result.best_trajectory = traj;
+      }
+    }
+  }
+  if (!std::isfinite(best_score)) {
+    result.error = "no collision-free trajectory (obstacle ahead)";
+    result.cmd = {};
+    return result;
+  }
+  result.ok = true;
+  return result;
+}
+
+}  // namespace iana_move_base

@@ -1,0 +1,150 @@
+#include "iana_move_base/planning/dwa_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "iana_move_base/costmap/inflation.h"
+
+namespace iana_move_base {
+namespace {
+
+// A 4 m x 4 m local costmap centred on the origin with point obstacles, inflated with the defaults.
+struct Scene {
+  CostGrid grid;
+  std::vector<Point2> obstacles;
+  InflationConfig inflation;
+
+  Scene() {
+    GridGeometry g;
+    g.width = g.height = 80;
+    g.resolution = 0.05;
+    g.origin_x = g.origin_y = -2.0;
+    grid.Reset(g, kFree);
+  }
+  void Add(double x, double y) {
+    int mx, my;
+    if (!grid.geometry.WorldToMap(x, y, &mx, &my)) return;
+    grid.cost[grid.geometry.Index(mx, my)] = kLethal;
+    double cx, cy;
+    grid.geometry.MapToWorld(mx, my, &cx, &cy);
+    obstacles.push_back({cx, cy});
+  }
+  void Finish() { Inflate(inflation, &grid); }
+  // Geometric check, independent of the cost grid: the Kobuki disc (radius 0.18 m) contains no obstacle
+  // point (scan end points land on cell centres).
+  bool Touches(const Pose2& p) const {
+    for (const Point2& o : obstacles) {
+      if (std::hypot(p.x - o.x, p.y - o.y) < 0.18) return true;
+    }
+    return false;
+  }
+};
+
+std::vector<Point2> StraightPlan(Point2 a, Point2 b) {
+  std::vector<Point2> plan;
+  const int n = 40;
+  for (int i = 0; i <= n; ++i) plan.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
+  return plan;
+}
+
+TEST(DwaPlanner, NeverChoosesACollidingTrajectory) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-1.8, 1.8), yaw(-M_PI, M_PI), vel(0.0, 0.5), rot(-1.5, 1.5);
+  int chosen = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Scene scene;
+    for (int k = 0; k < 25; ++k) scene.Add(pos(rng), pos(rng));
+    for (int k = 0; k < 30; ++k) scene.Add(0.6 + 0.05 * k * std::cos(trial), -0.7 + 0.05 * k);  // a wall
+    scene.Finish();
+    Pose2 pose{pos(rng) * 0.5, pos(rng) * 0.5, yaw(rng)};
+    int mx, my;
+    scene.grid.geometry.WorldToMap(pose.x, pose.y, &mx, &my);
+    if (scene.grid.At(mx, my) >= kInscribed) continue;  // start must be collision-free
+    DwaPlanner dwa{DwaConfig()};
+    const Velocity current{vel(rng), rot(rng)};
+    const DwaResult r = dwa.ComputeVelocity(scene.grid, pose, current, StraightPlan({pose.x, pose.y}, {1.9, 1.9}), 0.0);
+    if (!r.ok) {
+      EXPECT_EQ(r.cmd.v, 0.0);  // no safe arc: stop
+      EXPECT_EQ(r.cmd.w, 0.0);
+      continue;
+    }
+    ++chosen;
+    // Re-simulate the chosen command finely and check it geometrically.
+    DwaConfig fine;
+    fine.sim_granularity = 0.005;
+    DwaPlanner checker(fine);
+    std::vector<Pose2> traj;
+    int max_cost = 0;
+    checker.Simulate(scene.grid, pose, r.cmd, &traj, &max_cost);
+    for (const Pose2& p : traj) ASSERT_FALSE(scene.Touches(p)) << "trial " << trial << " at " << p.x << "," << p.y;
+  }
+  EXPECT_GT(chosen, 100);
+}
+
+TEST(DwaPlanner, StopsOrTurnsForAnObstacleStraightAhead) {
+  Scene scene;
+  for (int k = -10; k <= 10; ++k) scene.Add(0.45, 0.05 * k);  // wall 0.45 m ahead, 1 m wide
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.3, 0.0}, StraightPlan({0, 0}, {1.8, 0}), 0.0);
+  // Driving on at 0.2-0.4 m/s for 1.5 s would hit the wall: the choice is slower and/or turning.
+  if (r.ok) {
+    std::vector<Pose2> traj;
+    int c = 0;
+    EXPECT_TRUE(dwa.Simulate(scene.grid, {0, 0, 0}, r.cmd, &traj, &c));
+    EXPECT_TRUE(r.cmd.v < 0.2 || std::fabs(r.cmd.w) > 0.1);
+  } else {
+    EXPECT_EQ(r.cmd.v, 0.0);
+  }
+}
+
+TEST(DwaPlanner, DrivesAlongAClearPath) {
+  Scene scene;
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.4, 0.0}, StraightPlan({0, 0}, {1.8, 0}), 0.0);
+  ASSERT_TRUE(r.ok);
+  EXPECT_GT(r.cmd.v, 0.4);
+  EXPECT_LT(std::fabs(r.cmd.w), 0.15);
+}
+
+TEST(DwaPlanner, TurnsTowardsAPathBehind) {
+  Scene scene;
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.0, 0.0}, StraightPlan({0, 0}, {0.0, 1.8}), 0.0);
+  ASSERT_TRUE(r.ok);
+  EXPECT_GT(r.cmd.w, 0.1);  // path to the left: turn left
+}
+
+TEST(DwaPlanner, RespectsTheDynamicWindow) {
+  Scene scene;
+  scene.Finish();
+  DwaConfig c;
+  DwaPlanner dwa(c);
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.1, 0.3}, StraightPlan({0, 0}, {1.8, -1.0}), 0.0);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LE(std::fabs(r.cmd.v - 0.1), c.acc_lim_x * c.control_period + 1e-9);
+  EXPECT_LE(std::fabs(r.cmd.w - 0.3), c.acc_lim_theta * c.control_period + 1e-9);
+}
+
+TEST(DwaPlanner, AtTheGoalTurnsInPlaceToTheGoalYawThenReportsSuccess) {
+  Scene scene;
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  const std::vector<Point2> plan = StraightPlan({-0.5, 0}, {0.03, 0.02});
+  DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.0, 0.0}, plan, M_PI / 2);
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.rotating_to_goal);
+  EXPECT_FALSE(r.goal_reached);
+  EXPECT_EQ(r.cmd.v, 0.0);
+  EXPECT_GT(r.cmd.w, 0.0);
+  r = dwa.ComputeVelocity(scene.grid, {0, 0, M_PI / 2 - 0.05}, {0.0, 0.0}, plan, M_PI / 2);
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_EQ(r.cmd.w, 0.0);
+}
+
+}  // namespace
+}  // namespace iana_move_base

@@ -1,0 +1,211 @@
+#include "iana_move_base/planning/global_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <utility>
+
+namespace iana_move_base {
+
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+}  // namespace
+
+double GlobalPlanner::CellPenalty(uint8_t c, bool escaping) const {
+  if (c == kLethal) return -1.0;
+  if (c == kUnknown) {
+    return config_.allow_unknown ? config_.neutral_cost + config_.cost_factor * config_.unknown_cost : -1.0;
+  }
+  // A start inside the inscribed zone (robot pushed against a wall) may leave it, but no path may enter it.
+  if (c == kInscribed && !escaping) return -1.0;
+  return config_.neutral_cost + config_.cost_factor * c;
+}
+
+PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) {
+  PlanResult result;
+  const GridGeometry& g = grid.geometry;
+  int sx, sy, gx, gy;
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
+    result.error = "start or goal is not finite";
+    return result;
+  }
+  if (!g.WorldToMap(start.x, start.y, &sx, &sy)) {
+    result.error = "the robot is outside the costmap";
+    return result;
+  }
+  if (!g.WorldToMap(goal.x, goal.y, &gx, &gy)) {
+    std::ostringstream s;
+    s << "goal (" << goal.x << ", " << goal.y << ") is outside the map";
+    result.error = s.str();
+    return result;
+  }
+  if (CellPenalty(grid.At(gx, gy), false) < 0.0) {
+    // Frontier goals often sit on unknown or occupied cells; a tolerance lets the caller accept a neighbour.
+    const int r = static_cast<int>(std::floor(config_.goal_tolerance / g.resolution));
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int y = gy - r; y <= gy + r; ++y) {
+      for (int x = gx - r; x <= gx + r; ++x) {
+        if (!g.Contains(x, y) || CellPenalty(grid.At(x, y), false) < 0.0) continue;
+        const double d = std::hypot(x - gx, y - gy);
+        if (d <= r && d < best_d) {
+          best_d = d;
+          best = g.Index(x, y);
+        }
+      }
+    }
+    if (best < 0) {
+      std::ostringstream s;
+      const uint8_t c = grid.At(gx, gy);
+      s << "goal (" << goal.x << ", " << goal.y << ") is "
+        << (c == kUnknown ? "in unknown space" : (c == kLethal ? "in an obstacle" : "too close to an obstacle"))
+        << " (cost " << static_cast<int>(c) << ")";
+      result.error = s.str();
+      return result;
+    }
+    gx = best % g.width;
+    gy = best / g.width;
+    g.MapToWorld(gx, gy, &goal.x, &goal.y);
+  }
+
+  const size_t n = g.Size();
+  if (g_.size() != n) {
+    g_.assign(n, 0.0);
+    parent_.assign(n, -1);
+    stamp_.assign(n, 0);
+    run_ = 0;
+  }
+  ++run_;
+  std::vector<uint8_t> closed(n, 0);
+  const int start_idx = g.Index(sx, sy), goal_idx = g.Index(gx, gy);
+  const double h_scale = config_.use_astar ? config_.neutral_cost : 0.0;
+  auto heuristic = [&](int x, int y) {
+    const double dx = std::abs(x - gx), dy = std::abs(y - gy);
+    if (config_.connectivity == 4) return h_scale * (dx + dy);
+    return h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
+  };
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  g_[start_idx] = 0.0;
+  parent_[start_idx] = -1;
+  stamp_[start_idx] = run_;
+  open.emplace(heuristic(sx, sy), start_idx);
+  const int neighbours = config_.connectivity == 4 ? 4 : 8;
+  bool found = false;
+  while (!open.empty()) {
+    const int idx = open.top().second;
+    open.pop();
+    if (closed[idx]) continue;
+    closed[idx] = 1;
+    ++result.expanded;
+    if (idx == goal_idx) {
+      found = true;
+      break;
+    }
+    const int x = idx % g.width, y = idx / g.width;
+    const bool escaping = idx == start_idx || grid.cost[idx] >= kInscribed;
+    for (int k = 0; k < neighbours; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!g.Contains(nx, ny)) continue;
+      const int nidx = g.Index(nx, ny);
+      if (closed[nidx]) continue;
+      const double p = CellPenalty(grid.cost[nidx], escaping);
+      if (p < 0.0) continue;
+      if (k >= 4) {
+        // No corner cutting: a diagonal step needs both side cells enterable.
+        if (CellPenalty(grid.cost[g.Index(x + kDx[k], y)], escaping) < 0.0 ||
+            CellPenalty(grid.cost[g.Index(x, y + kDy[k])], escaping) < 0.0) {
+          continue;
+        }
+      }
+      const double cand = g_[idx] + (k >= 4 ? kSqrt2 : 1.0) * p;
+      if (stamp_[nidx] != run_ || cand < g_[nidx]) {
+        stamp_[nidx] = run_;
+        g_[nidx] = cand;
+        parent_[nidx] = idx;
+        open.emplace(cand + heuristic(nx, ny), nidx);
+      }
+    }
+  }
+  if (!found) {
+    result.error = "no collision-free path to the goal";
+    return result;
+  }
+  for (int c = goal_idx; c >= 0; c = parent_[c]) result.cells.push_back(c);
+  std::reverse(result.cells.begin(), result.cells.end());
+  result.cost = g_[goal_idx];
+  const std::vector<int> corners = config_.smooth ? Smooth(grid, result.cells) : result.cells;
+
+  // Densify the corner list to about one point per cell, starting at the exact start, ending at the goal.
+  std::vector<Point2> pts;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    Point2 p;
+    g.MapToWorld(corners[i] % g.width, corners[i] / g.width, &p.x, &p.y);
+    if (i == 0) p = start;
+    if (i + 1 == corners.size()) p = goal;
+    if (!pts.empty()) {
+      const Point2 q = pts.back();
+      const double len = std::hypot(p.x - q.x, p.y - q.y);
+      const int steps = static_cast<int>(std::ceil(len / g.resolution));
+      for (int s = 1; s < steps; ++s) {
+        pts.push_back({q.x + (p.x - q.x) * s / steps, q.y + (p.y - q.y) * s / steps});
+      }
+    }
+    pts.push_back(p);
+  }
+  result.path = pts;
+  result.ok = true;
+  return result;
+}
+
+double GlobalPlanner::LineCost(const CostGrid& grid, int a, int b, bool* ok) const {
+  const GridGeometry& g = grid.geometry;
+  const double ax = a % g.width + 0.5, ay = a / g.width + 0.5;
+  const double bx = b % g.width + 0.5, by = b / g.width + 0.5;
+  const double len = std::hypot(bx - ax, by - ay);
+  const int samples = std::max(1, static_cast<int>(std::ceil(len * 4.0)));
+  const bool escaping = grid.cost[a] >= kInscribed;
+  double cost = 0.0;
+  *ok = true;
+  for (int s = 1; s <= samples; ++s) {
+    const double t = (s - 0.5) / samples;
+    const int x = static_cast<int>(ax + t * (bx - ax)), y = static_cast<int>(ay + t * (by - ay));
+    const double p = CellPenalty(grid.At(x, y), escaping && grid.At(x, y) >= kInscribed);
+    if (p < 0.0) {
+      *ok = false;
+      return 0.0;
+    }
+    cost += p * len / samples;
+  }
+  return cost;
+}
+
+std::vector<int> GlobalPlanner::Smooth(const CostGrid& grid, const std::vector<int>& cells) const {
+  // The grid path's cost up to each cell is g_ (exact prefix sums of the optimal path). A shortcut is taken
+  // only if its straight line costs no more than the stretch it replaces, so smoothing never trades wall
+  // clearance for length.
+  std::vector<int> out;
+  if (cells.empty()) return out;
+  out.push_back(cells.front());
+  size_t i = 0;
+  while (i + 1 < cells.size()) {
+    size_t best = i + 1;
+    for (size_t j = i + 2; j < cells.size(); ++j) {
+      bool ok = false;
+      const double line = LineCost(grid, cells[i], cells[j], &ok);
+      // 1 % slack absorbs the difference between sampling a line and summing whole cells.
+      if (!ok || line > 1.01 * (g_[cells[j]] - g_[cells[i]]) + 1e-6) break;
+      best = j;
+    }
+    out.push_back(cells[best]);
+    i = best;
+  }
+  return out;
+}
+
+}  // namespace iana_move_base

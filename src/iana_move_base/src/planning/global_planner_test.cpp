@@ -1,0 +1,252 @@
+#include "iana_move_base/planning/global_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "iana_move_base/costmap/inflation.h"
+
+namespace iana_move_base {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+
+CostGrid Grid(int w, int h, uint8_t fill = kFree) {
+  CostGrid grid;
+  GridGeometry g;
+  g.width = w;
+  g.height = h;
+  g.resolution = 1.0;  // cell units make expected lengths readable
+  grid.Reset(g, fill);
+  return grid;
+}
+
+Point2 Centre(const CostGrid& grid, int x, int y) {
+  Point2 p;
+  grid.geometry.MapToWorld(x, y, &p.x, &p.y);
+  return p;
+}
+
+// The planner's graph written out independently: enter a cell at length * (neutral + factor * cost);
+// lethal/inscribed/unknown cells are walls; diagonal steps need both side cells open.
+struct Edge {
+  int from, to;
+  double cost;
+};
+std::vector<Edge> BuildEdges(const CostGrid& grid, const GlobalPlannerConfig& c) {
+  std::vector<Edge> edges;
+  const int w = grid.geometry.width, h = grid.geometry.height;
+  auto open = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && grid.At(x, y) < kInscribed; };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if ((dx == 0 && dy == 0) || !open(x + dx, y + dy)) continue;
+          const bool diagonal = dx != 0 && dy != 0;
+          if (diagonal && (c.connectivity == 4 || !open(x + dx, y) || !open(x, y + dy))) continue;
+          const double len = diagonal ? kSqrt2 : 1.0;
+          edges.push_back({y * w + x, (y + dy) * w + x + dx,
+                           len * (c.neutral_cost + c.cost_factor * grid.At(x + dx, y + dy))});
+        }
+      }
+    }
+  }
+  return edges;
+}
+
+// Bellman-Ford: relax every edge until nothing changes. Exhaustive, shares no code with the planner.
+double BruteForceCost(const CostGrid& grid, const GlobalPlannerConfig& c, int start, int goal) {
+  const std::vector<Edge> edges = BuildEdges(grid, c);
+  std::vector<double> d(grid.cost.size(), std::numeric_limits<double>::infinity());
+  d[start] = 0.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const Edge& e : edges) {
+      if (d[e.from] + e.cost < d[e.to] - 1e-12) {
+        d[e.to] = d[e.from] + e.cost;
+        changed = true;
+      }
+    }
+  }
+  return d[goal];
+}
+
+// Enumerates every simple path on a tiny grid (depth-first), the most literal brute force.
+void AllPaths(const std::vector<Edge>& edges, int at, int goal, double cost, std::vector<bool>* seen, double* best) {
+  if (at == goal) {
+    *best = std::min(*best, cost);
+    return;
+  }
+  for (const Edge& e : edges) {
+    if (e.from != at || (*seen)[e.to]) continue;
+    (*seen)[e.to] = true;
+    AllPaths(edges, e.to, goal, cost + e.cost, seen, best);
+    (*seen)[e.to] = false;
+  }
+}
+
+TEST(GlobalPlanner, OptimalAgainstBellmanFordOnRandomGrids) {
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<int> cost(0, 252);
+  std::bernoulli_distribution wall(0.25);
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    CostGrid grid = Grid(12, 10);
+    for (auto& c : grid.cost) c = wall(rng) ? kLethal : static_cast<uint8_t>(trial % 2 ? cost(rng) : 0);
+    const int s = 0, g = static_cast<int>(grid.cost.size()) - 1;
+    grid.cost[s] = grid.cost[g] = kFree;
+    for (int connectivity : {4, 8}) {
+      for (bool astar : {true, false}) {
+        GlobalPlannerConfig c;
+        c.connectivity = connectivity;
+        c.use_astar = astar;
+        c.smooth = false;
+        GlobalPlanner planner(c);
+        const PlanResult r = planner.Plan(grid, Centre(grid, 0, 0), Centre(grid, 11, 9));
+        const double truth = BruteForceCost(grid, c, s, g);
+        if (std::isinf(truth)) {
+          EXPECT_FALSE(r.ok);
+          EXPECT_FALSE(r.error.empty());
+          continue;
+        }
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_NEAR(r.cost, truth, 1e-6 * truth) << "trial " << trial << " conn " << connectivity;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);  // enough reachable cases were compared
+}
+
+TEST(GlobalPlanner, OptimalAgainstAllSimplePathsOnTinyGrids) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> cost(0, 252);
+  for (int trial = 0; trial < 30; ++trial) {
+    CostGrid grid = Grid(4, 3);
+    for (auto& c : grid.cost) c = static_cast<uint8_t>(cost(rng));
+    grid.cost[5] = kLethal;
+    GlobalPlannerConfig c;
+    c.smooth = false;
+    GlobalPlanner planner(c);
+    const PlanResult r = planner.Plan(grid, Centre(grid, 0, 0), Centre(grid, 3, 2));
+    ASSERT_TRUE(r.ok);
+    std::vector<bool> seen(grid.cost.size(), false);
+    seen[0] = true;
+    double best = std::numeric_limits<double>::infinity();
+    AllPaths(BuildEdges(grid, c), 0, 11, 0.0, &seen, &best);
+    EXPECT_NEAR(r.cost, best, 1e-9);
+  }
+}
+
+TEST(GlobalPlanner, EightConnectedBeatsFourConnectedOnTheDiagonal) {
+  const CostGrid grid = Grid(30, 30);
+  GlobalPlannerConfig c8, c4;
+  c4.connectivity = 4;
+  c8.smooth = c4.smooth = false;
+  GlobalPlanner p8(c8), p4(c4);
+  const PlanResult r8 = p8.Plan(grid, Centre(grid, 0, 0), Centre(grid, 29, 29));
+  const PlanResult r4 = p4.Plan(grid, Centre(grid, 0, 0), Centre(grid, 29, 29));
+  ASSERT_TRUE(r8.ok && r4.ok);
+  EXPECT_NEAR(r8.cost, 29 * kSqrt2 * 50.0, 1e-6);
+  EXPECT_NEAR(r4.cost, 58 * 50.0, 1e-6);
+}
+
+double Length(const std::vector<Point2>& path) {
+  double len = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) len += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return len;
+}
+
+TEST(GlobalPlanner, SmoothingGivesAnyAngleStraightLinesInFreeSpace) {
+  const CostGrid grid = Grid(40, 40);
+  GlobalPlannerConfig c;
+  GlobalPlanner planner(c);
+  const Point2 s = Centre(grid, 1, 1), g = Centre(grid, 38, 15);  // not a multiple of 45°
+  const PlanResult r = planner.Plan(grid, s, g);
+  ASSERT_TRUE(r.ok);
+  const double straight = std::hypot(g.x - s.x, g.y - s.y);
+  EXPECT_LT(Length(r.path), straight * 1.01);
+  c.smooth = false;
+  GlobalPlanner raw(c);
+  EXPECT_GT(Length(raw.Plan(grid, s, g).path), straight * 1.03);  // the 8-connected zig-zag
+}
+
+TEST(GlobalPlanner, KeepsOffWallsWhenThereIsRoom) {
+  // A 2 m wide corridor at 5 cm: the cost-aware path runs along the middle.
+  CostGrid grid;
+  GridGeometry g;
+  g.width = 100;
+  g.height = 40;
+  g.resolution = 0.05;
+  grid.Reset(g, kFree);
+  for (int x = 0; x < g.width; ++x) grid.cost[g.Index(x, 0)] = grid.cost[g.Index(x, 39)] = kLethal;
+  Inflate(InflationConfig(), &grid);
+  GlobalPlanner planner{GlobalPlannerConfig()};
+  const PlanResult r = planner.Plan(grid, {0.5, 0.35}, {4.5, 0.35});  // both ends near the lower wall
+  ASSERT_TRUE(r.ok) << r.error;
+  double max_y = 0.0;
+  for (const Point2& p : r.path) max_y = std::max(max_y, p.y);
+  EXPECT_GT(max_y, 0.6);  // moved away from the wall (cost 0 beyond 0.55 m + wall at 0.025 m)
+  // Every path point is outside the inscribed zone.
+  for (const Point2& p : r.path) {
+    int mx, my;
+    ASSERT_TRUE(g.WorldToMap(p.x, p.y, &mx, &my));
+    EXPECT_LT(grid.At(mx, my), kInscribed);
+  }
+}
+
+TEST(GlobalPlanner, ExplainsWhyThereIsNoPlan) {
+  CostGrid grid = Grid(20, 20);
+  for (int y = 0; y < 20; ++y) grid.cost[grid.geometry.Index(10, y)] = kLethal;  // a closed wall
+  grid.cost[grid.geometry.Index(15, 15)] = kLethal;
+  GlobalPlanner planner{GlobalPlannerConfig()};
+  PlanResult r = planner.Plan(grid, Centre(grid, 2, 2), Centre(grid, 18, 2));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("no collision-free path"), std::string::npos);
+  r = planner.Plan(grid, Centre(grid, 2, 2), Centre(grid, 15, 15));
+  EXPECT_NE(r.error.find("in an obstacle"), std::string::npos);
+  r = planner.Plan(grid, Centre(grid, 2, 2), {50.0, 3.0});
+  EXPECT_NE(r.error.find("outside the map"), std::string::npos);
+  r = planner.Plan(grid, Centre(grid, 2, 2), {std::nan(""), 3.0});
+  EXPECT_NE(r.error.find("not finite"), std::string::npos);
+}
+
+TEST(GlobalPlanner, UnknownSpaceOnlyWhenAllowed) {
+  CostGrid grid = Grid(20, 5);
+  for (int y = 0; y < 5; ++y) grid.cost[grid.geometry.Index(10, y)] = kUnknown;
+  GlobalPlannerConfig c;
+  GlobalPlanner strict(c);
+  EXPECT_FALSE(strict.Plan(grid, Centre(grid, 1, 2), Centre(grid, 18, 2)).ok);
+  c.allow_unknown = true;
+  GlobalPlanner explorer(c);
+  EXPECT_TRUE(explorer.Plan(grid, Centre(grid, 1, 2), Centre(grid, 18, 2)).ok);
+  // A frontier goal on the unknown cell itself is fine then.
+  EXPECT_TRUE(explorer.Plan(grid, Centre(grid, 1, 2), Centre(grid, 10, 2)).ok);
+}
+
+TEST(GlobalPlanner, GoalToleranceFindsTheNearestFreeCell) {
+  CostGrid grid = Grid(20, 20);
+  grid.cost[grid.geometry.Index(10, 10)] = kLethal;
+  GlobalPlannerConfig c;
+  c.goal_tolerance = 1.5;
+  GlobalPlanner planner(c);
+  const PlanResult r = planner.Plan(grid, Centre(grid, 2, 2), Centre(grid, 10, 10));
+  ASSERT_TRUE(r.ok);
+  EXPECT_LE(std::hypot(r.path.back().x - 10.5, r.path.back().y - 10.5), 1.5);
+}
+
+TEST(GlobalPlanner, StartInsideInscribedZoneCanLeaveIt) {
+  CostGrid grid = Grid(20, 20);
+  for (int x = 0; x < 20; ++x) grid.cost[grid.geometry.Index(x, 0)] = kLethal;
+  for (int x = 0; x < 20; ++x) grid.cost[grid.geometry.Index(x, 1)] = kInscribed;
+  GlobalPlanner planner{GlobalPlannerConfig()};
+  EXPECT_TRUE(planner.Plan(grid, Centre(grid, 3, 1), Centre(grid, 15, 10)).ok);
+  // ... but a path may not run through an inscribed band from free space.
+  for (int y = 0; y < 20; ++y) grid.cost[grid.geometry.Index(10, y)] = kInscribed;
+  EXPECT_FALSE(planner.Plan(grid, Centre(grid, 3, 8), Centre(grid, 15, 10)).ok);
+}
+
+}  // namespace
+}  // namespace iana_move_base
