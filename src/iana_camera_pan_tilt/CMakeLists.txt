@@ -22,13 +22,21 @@ if(AVR_GCC AND MAKE_PROGRAM AND SIMAVR_INCLUDE_DIR AND EXISTS "${PAN_TILT_FIRMWA
     COMMAND ${MAKE_PROGRAM} -s -C "${PAN_TILT_FIRMWARE_DIR}" "BUILD=${PAN_TILT_BIN_DIR}" all sim tool
     COMMENT "Building the pan/tilt firmware and its simavr harness")
 else()
-  message(WARNING "iana_camera_pan_tilt: avr-gcc, make or simavr headers missing: firmware not built, "
+  message(WARNING "${PROJECT_NAME}: avr-gcc, make or simavr headers missing: firmware not built, "
                   "its tests will fail (apt: gcc-avr avr-libc simavr libsimavr-dev libelf-dev)")
   add_custom_target(pan_tilt_firmware)
 endif()
 
+catkin_install_python(PROGRAMS nodes/arduino_controller nodes/face_tracker
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"
     COMMAND "env PAN_TILT_BIN_DIR=${PAN_TILT_BIN_DIR} PAN_TILT_FIRMWARE_DIR=${PAN_TILT_FIRMWARE_DIR} ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml"
     DEPENDENCIES pan_tilt_firmware)
+  add_rostest(test/integration/firmware_in_the_loop.test DEPENDENCIES pan_tilt_firmware)
 endif()

@@ -27,6 +27,7 @@
   <exec_depend>simavr</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>simavr</test_depend>
 </package>

@@ -173,8 +173,8 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--uart-log") && i + 1 < argc) uart_log = argv[++i];
     else if (!strcmp(argv[i], "--pulse-log") && i + 1 < argc) pulse_log = argv[++i];
     else if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
-    else if (argv[i][0] != '-' && !elf) elf = argv[i];
     else if (!strncmp(argv[i], "__", 2)) continue; /* roslaunch appends __name:= and __log:= */
+    else if (argv[i][0] != '-' && !elf) elf = argv[i];
     else {
       fprintf(stderr, "usage: %s (--script FILE --duration S | --pty LINK [--duration S]) "
                       "[--uart-log FILE] [--pulse-log FILE] [fw.elf]\n", argv[0]);
@@ -205,8 +205,8 @@ int main(int argc, char** argv) {
   g_avr->log = LOG_ERROR;
   g_avr->sleep = on_sleep;
 
-  if (uart_log && !(g_uart_log = fopen(uart_log, "w"))) return 2;
-  if (pulse_log && !(g_pulse_log = fopen(pulse_log, "w"))) return 2;
+  if (uart_log && *uart_log && !(g_uart_log = fopen(uart_log, "w"))) return 2;
+  if (pulse_log && *pulse_log && !(g_pulse_log = fopen(pulse_log, "w"))) return 2; /* "" = no log */
   if (pty_link && g_pulse_log) setvbuf(g_pulse_log, NULL, _IOLBF, 0);
 
   avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 2), on_pin, (void*)0);
@@ -272,7 +272,8 @@ int main(int argc, char** argv) {
     }
   }
   if (pty_link) {
-    uart_pty_stop(&pty);
+    /* No uart_pty_stop(): in simavr 1.6 it joins a pty thread that ignores the stop request and
+     * hangs; exiting the process ends that thread. */
     unlink(pty_link);
   }
   printf("stats cycles=%llu sleep_cycles=%llu pulses=%lu fed=%ld/%ld\n", (unsigned long long)g_avr->cycle,
