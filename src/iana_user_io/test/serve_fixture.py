@@ -31,13 +31,14 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--host", default="127.0.0.1")
     parser.add_argument("--token", default=None)
+    parser.add_argument("--rate-per-sec", type=float, default=HubConfig.rate_per_sec)
     args = parser.parse_args()
 
     def sink(command):
         print("COMMAND " + json.dumps({"type": command.type, "fields": dict(command.fields)}),
               flush=True)
 
-    hub = UiHub(HubConfig(), sink)
+    hub = UiHub(HubConfig(rate_per_sec=args.rate_per_sec), sink)
     grid = fixture_grid()
     hub.set_map(grid, images.map_png(grid.data, grid.width, grid.height), 0.0)
     hub.set_pose(Pose2D(0.5, 0.0, 0.0), "map", 0.0)

@@ -21,9 +21,11 @@ class WsClient:
     def __init__(self, host, port, path="/ws", headers=None, timeout=5.0):
         self.sock = socket.create_connection((host, port), timeout=timeout)
         key = base64.b64encode(os.urandom(16)).decode()
-        lines = ["GET %s HTTP/1.1" % path, "Host: %s:%d" % (host, port), "Upgrade: websocket",
-                 "Connection: Upgrade", "Sec-WebSocket-Key: " + key, "Sec-WebSocket-Version: 13"]
-        for name, value in (headers or {}).items():
+        headers = dict(headers or {})
+        headers.setdefault("Host", "%s:%d" % (host, port))
+        lines = ["GET %s HTTP/1.1" % path, "Upgrade: websocket", "Connection: Upgrade",
+                 "Sec-WebSocket-Key: " + key, "Sec-WebSocket-Version: 13"]
+        for name, value in headers.items():
             lines.append("%s: %s" % (name, value))
         self.sock.sendall(("\r\n".join(lines) + "\r\n\r\n").encode())
         response = b""

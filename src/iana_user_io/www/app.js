@@ -133,7 +133,8 @@ const handlers = {
   utterance(msg) {
     const li = document.createElement("li");
     const time = document.createElement("time");
-    time.textContent = new Date(msg.stamp * 1000).toLocaleTimeString();
+    // An unset header stamp (0) means "now" rather than 1970.
+    time.textContent = new Date(msg.stamp > 0 ? msg.stamp * 1000 : Date.now()).toLocaleTimeString();
     li.append(time, document.createTextNode(msg.text));
     const log = $("log");
     log.prepend(li);
@@ -163,6 +164,8 @@ const handlers = {
   },
 
   error(msg) {
+    // A refused goal must not stay drawn as if IANA were heading there.
+    if (ui.pending.get(msg.id) === "go_to") { ui.view.goal = null; ui.view.invalidate(); }
     ui.pending.delete(msg.id);
     setStatus(`rejected (${msg.code}): ${msg.message}`, true);
   },

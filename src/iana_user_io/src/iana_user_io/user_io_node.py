@@ -116,6 +116,8 @@ class UserIoNode:
                          self._on_unknown_left, queue_size=5)
 
         self._port = listen(server, self._hub)
+        # With port 0 (tests) the OS picks the port; publish it for clients that need to find us.
+        rospy.set_param("~bound_port", self._port.getHost().port)
         rospy.loginfo("user_io_node: http://%s:%d/%s", server.host, self._port.getHost().port,
                       " (token required)" if server.token else "")
         rospy.Timer(rospy.Duration(1.0 / params["pose_rate_hz"]), self._poll_pose)

@@ -75,14 +75,21 @@ class Browser:
         return result["result"].get("value")
 
     def wait_for(self, expression, timeout=20.0, interval=0.1):
-        """Polls a JS expression until it is truthy; returns its value."""
+        """Polls a JS expression until it is truthy; returns its value.
+
+        Exceptions count as "not yet": while the page loads, its elements do not exist.
+        """
         deadline = time.time() + timeout
+        last_error = None
         while True:
-            value = self.evaluate(expression)
-            if value:
-                return value
+            try:
+                value = self.evaluate(expression)
+                if value:
+                    return value
+            except CdpError as error:
+                last_error = error
             if time.time() > deadline:
-                raise CdpError("timed out waiting for %s" % expression)
+                raise CdpError("timed out waiting for %s (last error: %s)" % (expression, last_error))
             time.sleep(interval)
 
     def navigate(self, url):
