@@ -1,0 +1,26 @@
+# person_detection node (loaded by launch/person_detection.launch). Numbers are justified in
+# docs/benchmarks/iana_person_detection.md; names follow thesis §4.9.1.1 where it had them.
+detector: hog                   # hog (dlib: 99.6 % LFW recall, few false positives) | haar (OpenCV, faster)
+scale_factor: 0.5               # detection runs on the ROI scaled by this; recognition uses full resolution
+hog_upsample: 1                 # dlib pyramid upsampling: 1 finds faces down to ~40 px in the scaled image (80 px at 720p)
+haar_cascade: haarcascade_frontalface_default.xml   # file in /usr/share/opencv4/haarcascades (opencv-data)
+haar_min_neighbors: 5           # overlapping raw detections needed to accept a Haar face
+haar_min_size: 30               # px in the scaled image: smallest Haar face searched
+start_x: -1                     # px; ROI [start_x, end_x) x [start_y, end_y) in full resolution; -1 = whole image
+end_x: 700                      # px
+start_y: 0                      # px
+end_y: 300                      # px
+min_face_size: 40               # px (full resolution); smaller boxes are not embedded (too little detail)
+ignore_images_older_than: 1.0   # s; older frames are dropped unprocessed (buffered frames would lag behind)
+match_threshold: 0.5            # Euclidean, track mean to person mean: known vs unknown (benchmark: open set)
+min_track_frames: 5             # frames averaged before a face is called known/unknown (entered debounce)
+same_track_distance: 0.6        # Euclidean; a face continues a track when this close to its recent mean
+overlap_track_distance: 0.75    # Euclidean; ... or this close if its box overlaps the track's last box
+min_track_overlap: 0.3          # intersection over union that counts as "the same place as last frame"
+leave_timeout_sec: 2.0          # s out of view before "left" (debounces short occlusions and missed detections)
+min_confidence_update: 0.8      # confidence = 1 - distance/2; 0.8 = distance 0.4 to the person's mean (benchmark: update rule)
+feature_update_interval_sec: 10.0   # s; at most one learnt vector per person per interval, so 30 vectors span minutes
+person_max_feature_vector_count: 30 # vectors per person in the local copy (the store enforces its own, same value)
+camera_timeout_sec: 5.0         # s without a processed image = camera stopped (error logged; leave timeouts then run on the clock)
+gallery_refresh_period_sec: 5.0 # s between get_all_persons reloads (people added meanwhile become known)
+model_dir: ""                   # folder with the dlib .dat models; "" = the face_recognition_models package

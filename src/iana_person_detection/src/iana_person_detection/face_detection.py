@@ -1,0 +1,170 @@
+"""Face detection on a downscaled region of interest, boxes returned in full-resolution pixels.
+
+Two detectors (thesis §3.9.2.1): dlib's HOG (few false positives) and OpenCV's Haar cascade (the
+faster one on the thesis robot). Detecting on a smaller image saves time; recognition later uses the
+full-resolution image (thesis §3.9.2.2), so only the boxes cross that boundary.
+"""
+
+import math
+import os
+from dataclasses import dataclass
+from typing import List, Tuple
+
+import numpy as np
+
+HAAR_CASCADE_DIRS = ("/usr/share/opencv4/haarcascades", "/usr/share/opencv/haarcascades")
+
+
+class ModelError(RuntimeError):
+    """A model file is missing or cannot be loaded."""
+
+
+@dataclass(frozen=True)
+class FaceBox:
+    """A face in image pixels: [x_min, x_max) x [y_min, y_max); score is 0..1 (not calibrated)."""
+
+    x_min: int
+    y_min: int
+    x_max: int
+    y_max: int
+    score: float
+
+    @property
+    def width(self) -> int:
+        return self.x_max - self.x_min
+
+    @property
+    def height(self) -> int:
+        return self.y_max - self.y_min
+
+
+@dataclass
+class DetectorConfig:
+    """How and where faces are searched (thesis §4.9.1.1 parameters)."""
+
+    detector: str = "hog"          # "hog" (dlib) or "haar" (OpenCV)
+    scale_factor: float = 0.5      # detection image = ROI scaled by this (0 < s <= 1)
+    start_x: int = -1              # ROI in full-resolution px; start_x = -1 means the whole image
+    end_x: int = 700
+    start_y: int = 0
+    end_y: int = 300
+    hog_upsample: int = 0          # dlib pyramid upsampling; each step finds 2x smaller faces, ~4x slower
+    hog_adjust_threshold: float = 0.0
+    haar_cascade: str = "haarcascade_frontalface_default.xml"
+    haar_scale_step: float = 1.1
+    haar_min_neighbors: int = 5
+    haar_min_size: int = 30        # px in the detection image
+
+
+def _sigmoid(value: float) -> float:
+    return 1.0 / (1.0 + math.exp(-value))
+
+
+class HogFaceDetector:
+    """dlib's frontal HOG + linear SVM detector."""
+
+    def __init__(self, upsample: int = 0, adjust_threshold: float = 0.0):
+        import dlib
+        self._detector = dlib.get_frontal_face_detector()
+        self._upsample = int(upsample)
+        self._adjust = float(adjust_threshold)
+
+    def detect(self, gray: np.ndarray) -> List[Tuple[int, int, int, int, float]]:
+        """Returns (x, y, w, h, score) boxes in the given 8-bit grey image."""
+        rects, scores, _ = self._detector.run(gray, self._upsample, self._adjust)
+        return [(r.left(), r.top(), r.width(), r.height(), _sigmoid(s)) for r, s in zip(rects, scores)]
+
+
+class HaarFaceDetector:
+    """OpenCV's Viola-Jones cascade (Debian opencv-data XML files)."""
+
+    def __init__(self, cascade: str, scale_step: float = 1.1, min_neighbors: int = 5, min_size: int = 30):
+        import cv2
+        path = cascade if os.path.isabs(cascade) else _find_cascade(cascade)
+        self._cascade = cv2.CascadeClassifier(path)
+        if self._cascade.empty():
+            raise ModelError("cannot load Haar cascade %s" % path)
+        self._scale_step = scale_step
+        self._min_neighbors = min_neighbors
+        self._min_size = (min_size, min_size)
+
+    def detect(self, gray: np.ndarray) -> List[Tuple[int, int, int, int, float]]:
+        """Returns (x, y, w, h, score) boxes; score rises with the cascade's final-stage weight."""
+        rects, _, weights = self._cascade.detectMultiScale3(
+            gray, scaleFactor=self._scale_step, minNeighbors=self._min_neighbors,
+            minSize=self._min_size, outputRejectLevels=True)
+        return [(int(x), int(y), int(w), int(h), _sigmoid(float(wt)))
+                for (x, y, w, h), wt in zip(np.reshape(rects, (-1, 4)), np.ravel(weights))]
+
+
+def _find_cascade(name: str) -> str:
+    for directory in HAAR_CASCADE_DIRS:
+        candidate = os.path.join(directory, name)
+        if os.path.exists(candidate):
+            return candidate
+    raise ModelError("Haar cascade %s not found in %s (Debian package opencv-data)"
+                     % (name, ", ".join(HAAR_CASCADE_DIRS)))
+
+
+def create_detector(config: DetectorConfig):
+    """Builds the detector named in config; raises ModelError or ValueError."""
+    if config.detector == "hog":
+        return HogFaceDetector(config.hog_upsample, config.hog_adjust_threshold)
+    if config.detector == "haar":
+        return HaarFaceDetector(config.haar_cascade, config.haar_scale_step,
+                                config.haar_min_neighbors, config.haar_min_size)
+    raise ValueError("unknown detector '%s' (expected 'hog' or 'haar')" % config.detector)
+
+
+def region_of_interest(config: DetectorConfig, width: int, height: int) -> Tuple[int, int, int, int]:
+    """The ROI (x0, y0, x1, y1) clipped to the image; the whole image when start_x < 0."""
+    if config.start_x < 0:
+        return 0, 0, width, height
+    x0 = min(max(config.start_x, 0), width)
+    x1 = min(max(config.end_x, x0), width)
+    y0 = min(max(config.start_y, 0), height)
+    y1 = min(max(config.end_y, y0), height)
+    return x0, y0, x1, y1
+
+
+def to_gray(image: np.ndarray) -> np.ndarray:
+    """8-bit grey from an RGB (h, w, 3) or grey (h, w) image."""
+    if image.ndim == 2:
+        return image
+    import cv2
+    return cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
+
+
+def detect_faces(detector, image: np.ndarray, config: DetectorConfig) -> List[FaceBox]:
+    """Detects faces in the ROI of image scaled by config.scale_factor.
+
+    Args:
+        detector: HogFaceDetector or HaarFaceDetector.
+        image: full-resolution RGB (h, w, 3) or grey (h, w) uint8 image.
+    Returns:
+        Boxes in full-resolution pixel coordinates, clipped to the image.
+    """
+    import cv2
+    if not 0.0 < config.scale_factor <= 1.0:
+        raise ValueError("scale_factor must be in (0, 1], got %r" % config.scale_factor)
+    height, width = image.shape[:2]
+    x0, y0, x1, y1 = region_of_interest(config, width, height)
+    if x1 - x0 < 2 or y1 - y0 < 2:
+        return []
+    gray = to_gray(image[y0:y1, x0:x1])
+    scale = config.scale_factor
+    if scale < 1.0:
+        small_size = (max(1, int(round((x1 - x0) * scale))), max(1, int(round((y1 - y0) * scale))))
+        gray = cv2.resize(gray, small_size, interpolation=cv2.INTER_AREA)
+    gray = np.ascontiguousarray(gray)
+    boxes = []
+    for x, y, w, h, score in detector.detect(gray):
+        bx0 = int(round(x / scale)) + x0
+        by0 = int(round(y / scale)) + y0
+        bx1 = int(round((x + w) / scale)) + x0
+        by1 = int(round((y + h) / scale)) + y0
+        bx0, bx1 = max(bx0, 0), min(bx1, width)
+        by0, by1 = max(by0, 0), min(by1, height)
+        if bx1 > bx0 and by1 > by0:
+            boxes.append(FaceBox(bx0, by0, bx1, by1, float(score)))
+    return boxes

@@ -1,0 +1,124 @@
+"""Matching face embeddings against the people IANA knows, and the feature-update rule.
+
+Distances are Euclidean between 128-d dlib embeddings. A person is represented by the mean of their
+stored vectors; a track (the same face over several frames) by the mean of its frame embeddings.
+The threshold 0.5 between those two means is what docs/benchmarks/iana_person_detection.md
+measured as the open-set operating point (known people named, strangers not greeted).
+
+Confidence is defined as in the thesis' code, confidence = 1 - distance / 2 (clipped to 0..1): the
+known threshold 0.5 is confidence 0.75, which was also the thesis' "known" level.
+"""
+
+from dataclasses import dataclass
+from typing import Dict, Iterable, List, Optional, Tuple
+
+import numpy as np
+
+EMBEDDING_SIZE = 128
+
+
+def confidence_from_distance(distance: float) -> float:
+    """1 - distance / 2, clipped to 0..1 (distance 0 -> 1, distance >= 2 -> 0)."""
+    return float(min(1.0, max(0.0, 1.0 - distance / 2.0)))
+
+
+def append_capped(vectors: np.ndarray, new_vectors: np.ndarray, max_count: int) -> np.ndarray:
+    """Appends new_vectors and keeps the newest max_count rows (the oldest are forgotten)."""
+    stacked = np.vstack([np.reshape(vectors, (-1, EMBEDDING_SIZE)),
+                         np.reshape(new_vectors, (-1, EMBEDDING_SIZE))]).astype(np.float32)
+    return stacked[-max_count:] if max_count > 0 else stacked[:0]
+
+
+@dataclass
+class KnownPerson:
+    """A person of the gallery: database id, name and vectors (n, 128), oldest first."""
+
+    id: int
+    name: str
+    vectors: np.ndarray
+
+    @property
+    def mean(self) -> np.ndarray:
+        return np.mean(self.vectors, axis=0)
+
+
+@dataclass
+class Match:
+    """Nearest known person of an embedding; person is None when the gallery is empty."""
+
+    person: Optional[KnownPerson]
+    distance: float
+    second_distance: float
+
+    @property
+    def confidence(self) -> float:
+        return confidence_from_distance(self.distance)
+
+
+class Gallery:
+    """The known people, matched by the distance to each person's mean vector."""
+
+    def __init__(self, persons: Iterable[KnownPerson] = ()):
+        self._persons: Dict[int, KnownPerson] = {}
+        self._ids = np.zeros(0, dtype=np.int64)
+        self._means = np.zeros((0, EMBEDDING_SIZE), dtype=np.float32)
+        self.replace_all(persons)
+
+    def replace_all(self, persons: Iterable[KnownPerson]) -> None:
+        """Replaces the gallery (persons without vectors are kept but never matched)."""
+        self._persons = {p.id: p for p in persons}
+        self._rebuild()
+
+    def put(self, person: KnownPerson) -> None:
+        """Adds or replaces one person."""
+        self._persons[person.id] = person
+        self._rebuild()
+
+    def _rebuild(self) -> None:
+        usable = [p for p in self._persons.values() if len(p.vectors)]
+        self._ids = np.array([p.id for p in usable], dtype=np.int64)
+        self._means = (np.vstack([p.mean for p in usable]).astype(np.float32)
+                       if usable else np.zeros((0, EMBEDDING_SIZE), dtype=np.float32))
+
+    def get(self, person_id: int) -> Optional[KnownPerson]:
+        return self._persons.get(person_id)
+
+    def __len__(self) -> int:
+        return len(self._persons)
+
+    def persons(self) -> List[KnownPerson]:
+        return list(self._persons.values())
+
+    def match(self, embedding: np.ndarray) -> Match:
+        """The nearest person mean to embedding, with the runner-up distance (inf if none)."""
+        if not len(self._ids):
+            return Match(None, float("inf"), float("inf"))
+        distances = np.linalg.norm(self._means - np.asarray(embedding, dtype=np.float32), axis=1)
+        order = np.argsort(distances)
+        second = float(distances[order[1]]) if len(order) > 1 else float("inf")
+        return Match(self._persons[int(self._ids[order[0]])], float(distances[order[0]]), second)
+
+    def distance_to(self, person_id: int, embedding: np.ndarray) -> float:
+        """Distance from embedding to one person's mean (inf if unknown or without vectors)."""
+        person = self._persons.get(person_id)
+        if person is None or not len(person.vectors):
+            return float("inf")
+        return float(np.linalg.norm(person.mean - np.asarray(embedding, dtype=np.float32)))
+
+
+def identify(gallery: Gallery, track_mean: np.ndarray, threshold: float) -> Tuple[Optional[KnownPerson], float]:
+    """The known person whose mean lies within threshold of track_mean, else None; with the distance."""
+    match = gallery.match(track_mean)
+    if match.person is not None and match.distance <= threshold:
+        return match.person, match.distance
+    return None, match.distance
+
+
+def accepts_update(gallery: Gallery, person_id: int, embedding: np.ndarray, min_confidence: float) -> bool:
+    """Feature-update rule (thesis §3.9.2.3): a frame's embedding may join a recognised person's
+    vectors only if its confidence to that person's mean reaches min_confidence and that person is
+    also its nearest one (so an update can never pull a person towards somebody else)."""
+    match = gallery.match(embedding)
+    if match.person is None or match.person.id != person_id:
+        return False
+    return match.confidence >= min_confidence

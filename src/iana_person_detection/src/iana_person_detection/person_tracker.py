@@ -1,0 +1,210 @@
+"""Keeps identities of faces across frames and turns them into entered / left events.
+
+A face seen in a new frame continues the track whose recent mean embedding is nearest (within
+same_track_distance); otherwise it starts a pending track. After min_track_frames sightings the
+mean of the track is matched against the gallery once, and the track becomes known or unknown and
+emits "entered". A decided track that is not seen for leave_timeout_sec emits "left"; a pending track
+that disappears is dropped silently, so a face glimpsed for a frame or two greets nobody.
+"""
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from .face_matching import Gallery, KnownPerson, accepts_update, append_capped, identify
+
+PENDING, KNOWN, UNKNOWN = "pending", "known", "unknown"
+
+
+@dataclass
+class TrackerConfig:
+    """Tracker parameters (times in seconds of the image stamps)."""
+
+    match_threshold: float = 0.5          # track mean to person mean, see face_matching
+    min_track_frames: int = 5             # frames averaged before deciding known / unknown
+    same_track_distance: float = 0.6      # a frame continues a track within this distance
+    overlap_track_distance: float = 0.75  # ... or within this one if its box overlaps the track's last box
+    min_track_overlap: float = 0.3        # intersection over union that counts as "same place"
+    association_window: int = 10          # a track is compared by the mean of its last N frames
+    leave_timeout_sec: float = 2.0        # decided track unseen this long -> "left"
+    max_track_vectors: int = 30           # embeddings kept per track (sent with UnknownPersonEntered)
+    min_confidence_update: float = 0.8    # see face_matching.accepts_update
+    feature_update_interval_sec: float = 10.0  # at most one learnt vector per person per interval
+    person_max_feature_vector_count: int = 30  # mirrors the store's cap in the local gallery
+
+
+@dataclass
+class Track:
+    id: int
+    first_seen: float
+    last_seen: float
+    embeddings: List[np.ndarray] = field(default_factory=list)
+    state: str = PENDING
+    person: Optional[KnownPerson] = None
+    last_box: Optional[Tuple[int, int, int, int]] = None
+    distance: float = float("inf")
+
+    def recent_mean(self, window: int) -> np.ndarray:
+        return np.mean(self.embeddings[-window:], axis=0)
+
+    def mean(self) -> np.ndarray:
+        return np.mean(self.embeddings, axis=0)
+
+
+@dataclass
+class PersonEntered:
+    """A track was decided; person is None for an unknown person."""
+
+    track_id: int
+    person: Optional[KnownPerson]
+    stamp: float
+    detection_index: int          # which detection of the observed frame triggered it
+    face_vectors: np.ndarray      # the track's embeddings so far (n, 128)
+    distance: float               # track mean to the nearest person mean
+
+
+@dataclass
+class PersonLeft:
+    """A decided track has not been seen for leave_timeout_sec."""
+
+    track_id: int
+    person: Optional[KnownPerson]
+    last_seen: float
+
+
+@dataclass
+class FeatureUpdate:
+    """Vectors to append to a stored person (the store applies the same cap)."""
+
+    person_id: int
+    vectors: np.ndarray
+
+
+class PersonTracker:
+    """Associates per-frame face embeddings into tracks and emits events; not thread-safe."""
+
+    def __init__(self, config: TrackerConfig, gallery: Gallery, gallery_ready: bool = True):
+        self.config = config
+        self.gallery = gallery
+        # Until the stored people are loaded, nobody is decided: otherwise everyone would be "unknown".
+        self.gallery_ready = gallery_ready
+        self._tracks: Dict[int, Track] = {}
+        self._next_id = 1
+        self._last_update: Dict[int, float] = {}
+        self._pending_updates: List[FeatureUpdate] = []
+
+    @property
+    def tracks(self) -> List[Track]:
+        return list(self._tracks.values())
+
+    def observe(self, stamp: float, embeddings: Sequence[np.ndarray],
+                boxes: Optional[Sequence] = None) -> Tuple[List[int], List[PersonEntered]]:
+        """Adds one frame's face embeddings (and their boxes, objects with x_min..y_max, if known).
+
+        Returns:
+            the track id of every embedding (same order) and the entered events this frame caused.
+        """
+        boxes = list(boxes) if boxes is not None else [None] * len(embeddings)
+        assigned = self._associate(embeddings, boxes)
+        track_ids: List[int] = []
+        events: List[PersonEntered] = []
+        for index, embedding in enumerate(embeddings):
+            track = assigned.get(index)
+            if track is None:
+                track = Track(self._next_id, stamp, stamp)
+                self._next_id += 1
+                self._tracks[track.id] = track
+            track.last_seen = max(track.last_seen, stamp)
+            if boxes[index] is not None:
+                b = boxes[index]
+                track.last_box = (b.x_min, b.y_min, b.x_max, b.y_max)
+            track.embeddings.append(np.asarray(embedding, dtype=np.float32))
+            del track.embeddings[:-self.config.max_track_vectors]
+            track_ids.append(track.id)
+            if track.state == PENDING:
+                event = self._maybe_decide(track, stamp, index)
+                if event is not None:
+                    events.append(event)
+            elif track.state == KNOWN:
+                self._maybe_learn(track, embedding, stamp)
+        return track_ids, events
+
+    def expire(self, now: float) -> List[PersonLeft]:
+        """Removes tracks unseen for leave_timeout_sec; returns "left" for the decided ones."""
+        events = []
+        for track_id in [t.id for t in self._tracks.values()
+                         if now - t.last_seen > self.config.leave_timeout_sec]:
+            track = self._tracks.pop(track_id)
+            if track.state != PENDING:
+                events.append(PersonLeft(track.id, track.person, track.last_seen))
+        return events
+
+    def take_feature_updates(self) -> List[FeatureUpdate]:
+        """The learnt vectors since the last call (to be written to the store)."""
+        updates, self._pending_updates = self._pending_updates, []
+        return updates
+
+    def _associate(self, embeddings: Sequence[np.ndarray], boxes: Sequence) -> Dict[int, Track]:
+        """Greedy one-to-one assignment by embedding distance. A face in the same place as a track's
+        last box may differ more (turned head, motion blur) and still continue it."""
+        tracks = list(self._tracks.values())
+        if not tracks or not len(embeddings):
+            return {}
+        means = np.vstack([t.recent_mean(self.config.association_window) for t in tracks])
+        pairs = []
+        for index, embedding in enumerate(embeddings):
+            distances = np.linalg.norm(means - np.asarray(embedding, dtype=np.float32), axis=1)
+            for k, d in enumerate(distances):
+                near = d < self.config.same_track_distance
+                overlapping = (d < self.config.overlap_track_distance and
+                               _iou(boxes[index], tracks[k].last_box) >= self.config.min_track_overlap)
+                if near or overlapping:
+                    pairs.append((float(d), index, k))
+        assigned: Dict[int, Track] = {}
+        used_tracks = set()
+        for _, index, k in sorted(pairs):
+            if index not in assigned and k not in used_tracks:
+                assigned[index] = tracks[k]
+                used_tracks.add(k)
+        return assigned
+
+    def _maybe_decide(self, track: Track, stamp: float, index: int) -> Optional[PersonEntered]:
+        if not self.gallery_ready or len(track.embeddings) < self.config.min_track_frames:
+            return None
+        person, distance = identify(self.gallery, track.mean(), self.config.match_threshold)
+        track.state = KNOWN if person is not None else UNKNOWN
+        track.person = person
+        track.distance = distance
+        if person is not None:
+            # The decision itself counts as the first update opportunity, not as an update.
+            self._last_update.setdefault(person.id, stamp)
+        return PersonEntered(track.id, person, stamp, index, np.vstack(track.embeddings), distance)
+
+    def _maybe_learn(self, track: Track, embedding: np.ndarray, stamp: float) -> None:
+        person_id = track.person.id
+        last = self._last_update.get(person_id)
+        if last is not None and stamp - last < self.config.feature_update_interval_sec:
+            return
+        if not accepts_update(self.gallery, person_id, embedding, self.config.min_confidence_update):
+            return
+        self._last_update[person_id] = stamp
+        vector = np.asarray(embedding, dtype=np.float32).reshape(1, -1)
+        person = self.gallery.get(person_id)
+        updated = KnownPerson(person.id, person.name, append_capped(
+            person.vectors, vector, self.config.person_max_feature_vector_count))
+        self.gallery.put(updated)
+        track.person = updated
+        self._pending_updates.append(FeatureUpdate(person_id, vector))
+
+
+def _iou(box, last_box) -> float:
+    """Intersection over union of a box object and an (x0, y0, x1, y1) tuple; 0 if either is missing."""
+    if box is None or last_box is None:
+        return 0.0
+    x0, y0 = max(box.x_min, last_box[0]), max(box.y_min, last_box[1])
+    x1, y1 = min(box.x_max, last_box[2]), min(box.y_max, last_box[3])
+    inter = max(0, x1 - x0) * max(0, y1 - y0)
+    union = ((box.x_max - box.x_min) * (box.y_max - box.y_min) +
+             (last_box[2] - last_box[0]) * (last_box[3] - last_box[1]) - inter)
+    return inter / union if union > 0 else 0.0

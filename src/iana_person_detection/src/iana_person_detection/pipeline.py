@@ -1,0 +1,78 @@
+"""One camera frame through detection, embedding and tracking, with per-stage timings.
+
+Images older than ignore_images_older_than (stamp vs now) are dropped before any work: a subscriber
+queue of 1 still delivers old frames that were buffered in TCP (thesis §4.9.1.1).
+"""
+
+import time
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from .face_detection import DetectorConfig, FaceBox, create_detector, detect_faces
+from .face_embedding import FaceEmbedder
+from .face_matching import Gallery
+from .image_conversion import crop_with_margin
+from .person_tracker import PersonEntered, PersonLeft, PersonTracker, TrackerConfig
+
+
+@dataclass
+class PipelineConfig:
+    detector: DetectorConfig = field(default_factory=DetectorConfig)
+    tracker: TrackerConfig = field(default_factory=TrackerConfig)
+    ignore_images_older_than: float = 1.0   # s; <= 0 disables the check
+    min_face_size: int = 40                 # px (full resolution); smaller faces embed poorly
+    preview_margin: float = 0.25            # preview crop = box + this fraction per side
+
+
+@dataclass
+class FrameResult:
+    """What one frame produced; skipped is a reason string when the frame was not processed."""
+
+    faces: List[FaceBox] = field(default_factory=list)
+    track_ids: List[int] = field(default_factory=list)
+    entered: List[PersonEntered] = field(default_factory=list)
+    previews: Dict[int, np.ndarray] = field(default_factory=dict)   # track id -> RGB crop
+    timings: Dict[str, float] = field(default_factory=dict)        # stage -> seconds
+    skipped: Optional[str] = None
+
+
+class PersonDetectionPipeline:
+    """Detector + embedder + tracker; not thread-safe (the node holds one lock around it)."""
+
+    def __init__(self, config: PipelineConfig, gallery: Optional[Gallery] = None,
+                 detector=None, embedder=None, gallery_ready: bool = True):
+        self.config = config
+        self.gallery = gallery if gallery is not None else Gallery()
+        self.detector = detector if detector is not None else create_detector(config.detector)
+        self.embedder = embedder if embedder is not None else FaceEmbedder()
+        self.tracker = PersonTracker(config.tracker, self.gallery, gallery_ready)
+
+    def process(self, rgb: np.ndarray, stamp: float, now: Optional[float] = None) -> FrameResult:
+        """Runs one (h, w, 3) RGB frame taken at stamp; now defaults to stamp (no age check)."""
+        result = FrameResult()
+        age = (now - stamp) if now is not None else 0.0
+        limit = self.config.ignore_images_older_than
+        if limit > 0 and age > limit:
+            result.skipped = "image is %.2f s old (limit %.2f s)" % (age, limit)
+            return result
+        start = time.perf_counter()
+        boxes = detect_faces(self.detector, rgb, self.config.detector)
+        detected = time.perf_counter()
+        boxes = [b for b in boxes if min(b.width, b.height) >= self.config.min_face_size]
+        embeddings = [self.embedder.embed(rgb, box) for box in boxes]
+        embedded = time.perf_counter()
+        track_ids, entered = self.tracker.observe(stamp, embeddings, boxes)
+        tracked = time.perf_counter()
+        result.faces, result.track_ids, result.entered = boxes, track_ids, entered
+        for event in entered:
+            result.previews[event.track_id] = crop_with_margin(
+                rgb, boxes[event.detection_index], self.config.preview_margin)
+        result.timings = {"detect": detected - start, "embed": embedded - detected,
+                          "track": tracked - embedded, "total": tracked - start}
+        return result
+
+    def expire(self, now: float) -> List[PersonLeft]:
+        """Left events for tracks unseen longer than the leave timeout."""
+        return self.tracker.expire(now)

@@ -1,0 +1,5 @@
+"""Makes the package importable from the source tree (pytest without a catkin devel space)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src"))

@@ -1,0 +1,120 @@
+"""PersonTracker: decision after min_track_frames, enter/leave timing, identity across frames, updates."""
+
+import numpy as np
+
+from iana_person_detection.face_matching import Gallery, KnownPerson
+from iana_person_detection.person_tracker import PersonTracker, TrackerConfig
+
+RNG = np.random.default_rng(0)
+
+
+def unit(seed, scale=1.0):
+    v = np.random.default_rng(seed).normal(size=128)
+    return (scale * v / np.linalg.norm(v)).astype(np.float32)
+
+
+# Identity centres 1.0 apart from each other on average; frames scatter 0.3 around them,
+# roughly as dlib embeddings of one person's frames do.
+ALICE, BOB, STRANGER = unit(1), unit(2), unit(3)
+
+
+def frame(centre, seed):
+    return (centre + unit(1000 + seed, 0.3)).astype(np.float32)
+
+
+def gallery():
+    return Gallery([KnownPerson(7, "Alice", np.vstack([frame(ALICE, i) for i in range(5)])),
+                    KnownPerson(9, "Bob", np.vstack([frame(BOB, 10 + i) for i in range(5)]))])
+
+
+def test_known_person_entered_exactly_once_after_min_track_frames():
+    tracker = PersonTracker(TrackerConfig(min_track_frames=5), gallery())
+    events = []
+    for k in range(8):
+        ids, entered = tracker.observe(0.1 * k, [frame(ALICE, 100 + k)])
+        events += [(k, e) for e in entered]
+    assert len(events) == 1
+    k, event = events[0]
+    assert k == 4 and event.person.name == "Alice" and event.face_vectors.shape == (5, 128)
+    assert len({t.id for t in tracker.tracks}) == 1
+
+
+def test_stranger_is_unknown_and_two_faces_keep_separate_tracks():
+    tracker = PersonTracker(TrackerConfig(), gallery())
+    entered, track_ids = [], set()
+    for k in range(6):
+        ids, events = tracker.observe(0.1 * k, [frame(STRANGER, 200 + k), frame(BOB, 300 + k)])
+        entered += events
+        track_ids.update(ids)
+    assert len(track_ids) == 2
+    names = sorted(e.person.name if e.person else "?" for e in entered)
+    assert names == ["?", "Bob"]
+
+
+def test_left_is_debounced_and_fires_after_the_timeout():
+    tracker = PersonTracker(TrackerConfig(leave_timeout_sec=2.0), gallery())
+    for k in range(5):
+        tracker.observe(0.1 * k, [frame(ALICE, 400 + k)])
+    # A gap of 1.5 s (missed detections, someone walking past) keeps the same track, no events.
+    assert tracker.expire(1.9) == []
+    ids, entered = tracker.observe(1.9, [frame(ALICE, 410)])
+    assert entered == [] and len(tracker.tracks) == 1
+    assert tracker.expire(3.8) == []
+    [left] = tracker.expire(3.95)
+    assert left.person.name == "Alice" and left.last_seen == 1.9
+    assert tracker.tracks == []
+
+
+def test_glimpse_shorter_than_min_track_frames_emits_nothing():
+    tracker = PersonTracker(TrackerConfig(min_track_frames=5), gallery())
+    for k in range(3):
+        _, entered = tracker.observe(0.1 * k, [frame(STRANGER, 500 + k)])
+        assert entered == []
+    assert tracker.expire(10.0) == []
+
+
+def test_nobody_is_decided_before_the_gallery_is_loaded():
+    tracker = PersonTracker(TrackerConfig(), Gallery(), gallery_ready=False)
+    for k in range(6):
+        assert tracker.observe(0.1 * k, [frame(ALICE, 600 + k)])[1] == []
+    tracker.gallery.replace_all(gallery().persons())
+    tracker.gallery_ready = True
+    [event] = tracker.observe(0.7, [frame(ALICE, 610)])[1]
+    assert event.person.name == "Alice"
+
+
+def test_feature_updates_are_rate_limited_and_mirror_the_cap():
+    config = TrackerConfig(min_confidence_update=0.0, feature_update_interval_sec=10.0,
+                           person_max_feature_vector_count=6)
+    tracker = PersonTracker(config, gallery())
+    for k in range(5):
+        tracker.observe(float(k) * 0.1, [frame(ALICE, 700 + k)])
+    tracker.observe(5.0, [frame(ALICE, 720)])      # 4.6 s after the decision: too early
+    assert tracker.take_feature_updates() == []
+    tracker.observe(10.5, [frame(ALICE, 721)])
+    [update] = tracker.take_feature_updates()
+    assert update.person_id == 7
+    np.testing.assert_array_equal(update.vectors[0], frame(ALICE, 721))
+    assert len(tracker.gallery.get(7).vectors) == 6
+
+
+def test_low_confidence_frame_is_not_learnt():
+    tracker = PersonTracker(TrackerConfig(min_confidence_update=0.99, feature_update_interval_sec=0.0), gallery())
+    for k in range(8):
+        tracker.observe(float(k), [frame(ALICE, 800 + k)])
+    assert tracker.take_feature_updates() == []
+
+
+class Box:
+    def __init__(self, x0, y0, x1, y1):
+        self.x_min, self.y_min, self.x_max, self.y_max = x0, y0, x1, y1
+
+
+def test_a_more_different_face_in_the_same_place_continues_the_track():
+    tracker = PersonTracker(TrackerConfig(same_track_distance=0.6, overlap_track_distance=0.75), gallery())
+    [first], _ = tracker.observe(0.0, [ALICE], [Box(100, 100, 200, 200)])
+    turned = (ALICE + unit(900, 0.68)).astype(np.float32)   # 0.68 from the track: a turned head
+    [same], _ = tracker.observe(0.1, [turned], [Box(110, 105, 210, 205)])
+    assert same == first
+    [elsewhere], _ = tracker.observe(0.2, [(ALICE + unit(901, 0.68)).astype(np.float32)], [Box(600, 100, 700, 200)])
+    assert elsewhere != first
