@@ -47,3 +47,29 @@ lidar:
 pan_tilt:
   slew_rate: 1.75             # rad/s, URDF joint velocity limit of the hobby servos
   limit: 1.5708               # rad, +-90 deg servo range (URDF)
+
+# Cameras render only while someone subscribes to their image_raw or camera_info.
+wide_camera:                  # ZED-class wide camera on the pan/tilt head (thesis 3.2.1)
+  enabled: true
+  rate: 10.0                  # Hz
+  width: 1280                 # px
+  height: 720                 # px
+  hfov: 1.9199                # rad (110 deg), measured in the thesis
+  vfov: 0.9425                # rad (54 deg), measured in the thesis
+  distortion_model: equidistant   # the only lens model giving 110 x 54 deg on 16:9 with near-square pixels
+  blur_sigma: 0.7             # px, focus blur
+  noise_std: 3.0              # grey levels of sensor noise
+  exposure_variation: 0.06    # relative brightness change between frames (auto exposure)
+  max_range: 40.0             # m, walls farther away are not drawn (the office is 30 m long)
+zoom_camera:                  # network camera zoomed for door signs, fixed, pitched 20 deg up (URDF)
+  enabled: true
+  rate: 2.0                   # Hz, enough for reading signs while driving slowly
+  width: 1280                 # px
+  height: 1024                # px
+  hfov: 0.7854                # rad (45 deg): a 1.4 m high sign fits the view from 1.2-2.5 m
+  vfov: 0.6400                # rad, square pixels at 1280 x 1024
+  distortion_model: plumb_bob # pinhole (zero distortion coefficients)
+  blur_sigma: 0.6             # px
+  noise_std: 2.5              # grey levels
+  exposure_variation: 0.06
+  max_range: 40.0             # m

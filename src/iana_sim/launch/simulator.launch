@@ -4,6 +4,7 @@
   <arg name="world" default="imvs_office" doc="built-in world name or path to a world yaml"/>
   <arg name="real_time_factor" default="1.0" doc="sim s per wall s; 0 = as fast as possible"/>
   <arg name="seed" default="0" doc="seed of every noise source"/>
+  <arg name="cameras" default="true" doc="false: no wide/zoom camera (lidar-only runs, benchmarks)"/>
   <arg name="record" default="false" doc="true: rosbag record the run's sensor topics"/>
   <arg name="bag_prefix" default="$(env HOME)/iana_sim" doc="rosbag -o prefix (date and .bag are appended)"/>
 
@@ -13,6 +14,8 @@
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="wide_camera/enabled" value="$(arg cameras)"/>
+    <param name="zoom_camera/enabled" value="$(arg cameras)"/>
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="sim_record" output="screen"

@@ -1,6 +1,8 @@
 """Builds the core's SimConfig from a plain parameter dictionary (what the node reads from ~ once)."""
 import dataclasses
 
+from iana_sim.camera_rig import default_wide_camera, default_zoom_camera
+from iana_sim.cameras import WIDE, ZOOM
 from iana_sim.simulator import SimConfig
 
 _GROUPS = ('kobuki', 'odometry', 'lidar', 'pan_tilt')
@@ -41,3 +43,16 @@ def sim_config_from_params(params):
         if group in params:
             config = dataclasses.replace(config, **{group: _replace(getattr(config, group), params[group], group)})
     return config
+
+
+def camera_configs_from_params(params):
+    """{WIDE: CameraConfig, ZOOM: CameraConfig} with the keys of params['wide_camera'] / ['zoom_camera'] applied.
+
+    Raises:
+        ValueError: an unknown key.
+    """
+    configs = {WIDE: default_wide_camera(), ZOOM: default_zoom_camera()}
+    for name in configs:
+        if name in params:
+            configs[name] = _replace(configs[name], params[name], name)
+    return configs

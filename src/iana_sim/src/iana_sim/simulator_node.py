@@ -8,9 +8,10 @@ from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from iana_msgs.msg import BumperEvent, CliffEvent, PanTilt, WheelDropEvent
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import JointState, LaserScan
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan
 
-from iana_sim.config import sim_config_from_params
+from iana_sim.cameras import RobotCameras
+from iana_sim.config import camera_configs_from_params, sim_config_from_params
 from iana_sim.errors import WorldError
 from iana_sim.ground_truth import rasterize_world
 from iana_sim.pacing import RealTimePacer
@@ -73,17 +74,16 @@ class SimulatorNode:
         rospy.Subscriber('iana/camera/set_pan_tilt', PanTilt, self._pan_tilt.put, queue_size=10)
         self._next_joint_state = 0.0
         self._next_truth = 0.0
-        self.cameras = self._make_cameras(params)
-        rospy.loginfo('iana_sim: world "%s" (%s), seed %s, real_time_factor %.3g', self.world.name,
-                      self.world.source, params.get('seed', 0), self.real_time_factor)
-
-    def _make_cameras(self, params):
-        """Camera publishers, if the camera module is present and enabled (see camera_publisher)."""
-        try:
-            from iana_sim.camera_publisher import make_camera_publishers
-        except ImportError:
-            return []
-        return make_camera_publishers(self.sim, self.world, params)
+        self.cameras = RobotCameras(self.sim, camera_configs_from_params(params),
+                                    params.get('faces_root', '/work/shared/datasets/faces'))
+        for warning in self.cameras.warnings:
+            rospy.logwarn('iana_sim: %s', warning)
+        self.image_pubs = {name: (rospy.Publisher(name + '/image_raw', Image, queue_size=2),
+                                  rospy.Publisher(name + '/camera_info', CameraInfo, queue_size=2))
+                           for name in self.cameras.renderers}
+        rospy.loginfo('iana_sim: world "%s" (%s), seed %s, real_time_factor %.3g, cameras: %s', self.world.name,
+                      self.world.source, params.get('seed', 0), self.real_time_factor,
+                      ', '.join(sorted(self.image_pubs)) or 'none')
 
     # Loop ---------------------------------------------------------------------------------------------------
     def run(self):
@@ -113,8 +113,10 @@ class SimulatorNode:
             if result.time >= self._next_truth - 1e-9:
                 self._publish_truth_pose(stamp)
                 self._next_truth += 1.0 / self.ground_truth_rate
-            for camera in self.cameras:
-                camera.maybe_publish(result.time, stamp)
+            wanted = {name for name, (image_pub, info_pub) in self.image_pubs.items()
+                      if image_pub.get_num_connections() or info_pub.get_num_connections()}
+            for frame in self.cameras.due_frames(wanted):
+                self._publish_frame(stamp, frame)
             pacer.wait_until(result.time)
 
     def _apply_commands(self):
@@ -173,6 +175,19 @@ class SimulatorNode:
         msg.range_max = c.range_max
         msg.ranges = ranges.tolist()
         self.scan_pub.publish(msg)
+
+    def _publish_frame(self, stamp, frame):
+        image_pub, info_pub = self.image_pubs[frame.name]
+        header_frame = frame.name + '_optical_frame'
+        h, w = frame.image.shape[:2]
+        msg = Image(height=h, width=w, encoding='bgr8', is_bigendian=0, step=3 * w, data=frame.image.tobytes())
+        msg.header.stamp = stamp
+        msg.header.frame_id = header_frame
+        image_pub.publish(msg)
+        info = CameraInfo(height=h, width=w, distortion_model=frame.model.distortion_model)
+        info.D, info.K, info.R, info.P = frame.model.camera_info_fields()
+        info.header = msg.header
+        info_pub.publish(info)
 
     def _publish_head(self, stamp):
         head = self.sim.head

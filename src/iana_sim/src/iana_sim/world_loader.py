@@ -237,7 +237,7 @@ class _Parser:
         return DoorSign(x=self.number(item['x'], self.key_line(item, 'x'), 'x'),
                         y=self.number(item['y'], self.key_line(item, 'y'), 'y'),
                         yaw=self.number(item['yaw'], self.key_line(item, 'yaw'), 'yaw'),
-                        height=self.number(item.get('height', 1.45), self.key_line(item, 'height'), 'height', True),
+                        height=self.number(item.get('height', 1.40), self.key_line(item, 'height'), 'height', True),
                         room=str(item['room']), lines=list(lines),
                         width=self.number(item.get('width', 0.30), self.key_line(item, 'width'), 'width', True),
                         plate_height=self.number(item.get('plate_height', 0.20),

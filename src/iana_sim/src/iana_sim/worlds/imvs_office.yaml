@@ -67,27 +67,27 @@ obstacles:
 cliffs:
   - points: [[28.7, 6.05], [29.95, 6.05], [29.95, 8.45], [28.7, 8.45]]   # stairwell going down
 door_signs:
-  - {room: "5.2A", x: 2.15, y: 6.00, yaw: 1.5708, height: 1.45,
+  - {room: "5.2A", x: 2.15, y: 6.00, yaw: 1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für Mobile und Verteilte Systeme", "Sekretariat"]}
-  - {room: "5.2B", x: 8.15, y: 6.00, yaw: 1.5708, height: 1.45,
+  - {room: "5.2B", x: 8.15, y: 6.00, yaw: 1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für Mobile und Verteilte Systeme", "Prof. Dr. Jürg Lüthi"]}
-  - {room: "5.2C", x: 14.15, y: 6.00, yaw: 1.5708, height: 1.45,
+  - {room: "5.2C", x: 14.15, y: 6.00, yaw: 1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für 4D-Technologien", "Studiengang Informatik"]}
-  - {room: "5.2D", x: 20.15, y: 6.00, yaw: 1.5708, height: 1.45,
+  - {room: "5.2D", x: 20.15, y: 6.00, yaw: 1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für 4D-Technologien", "Dr. Käthi Bösch"]}
-  - {room: "5.2E", x: 26.15, y: 6.00, yaw: 1.5708, height: 1.45,
+  - {room: "5.2E", x: 26.15, y: 6.00, yaw: 1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für Mobile und Verteilte Systeme", "Labor Robotik"]}
-  - {room: "5.2H10", x: 2.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H10", x: 2.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für Mobile und Verteilte Systeme", "Besprechungsraum"]}
-  - {room: "5.2H11", x: 7.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H11", x: 7.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für Mobile und Verteilte Systeme", "Assistierende"]}
-  - {room: "5.2H12", x: 12.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H12", x: 12.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für 4D-Technologien", "Prof. Dr. Anna Müller"]}
-  - {room: "5.2H13", x: 17.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H13", x: 17.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Institut für 4D-Technologien", "Daniel Weiß"]}
-  - {room: "5.2H14", x: 22.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H14", x: 22.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Studiengang Informatik", "Projektraum"]}
-  - {room: "5.2H15", x: 27.15, y: 8.50, yaw: -1.5708, height: 1.45,
+  - {room: "5.2H15", x: 27.15, y: 8.50, yaw: -1.5708, height: 1.40,
      lines: ["Hochschule für Technik FHNW", "Hausdienst", "Küche"]}
 people:
   # faces: folders relative to the faces_root parameter (shared/datasets/faces)
