@@ -31,6 +31,8 @@
 #include <simavr/avr_uart.h>
 #include <simavr/parts/uart_pty.h>
 #include <simavr/sim_avr.h>
+#include <simavr/sim_cycle_timers.h>
+#include <simavr/sim_time.h>
 #include <simavr/sim_elf.h>
 
 #define F_CPU_HZ 16000000.0
@@ -164,6 +166,22 @@ static double wall_s(void) {
   return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/* Realtime mode: every PACE_US of AVR time, wait until the wall clock has caught up. Without
+ * this tick a sleeping AVR would jump to its next timer interrupt (up to 20 ms ahead), and a
+ * byte from the pty would be answered only after the host had waited out that jump. */
+#define PACE_US 250u
+static double g_wall0;
+
+static avr_cycle_count_t on_pace(avr_t* avr, avr_cycle_count_t when, void* param) {
+  (void)param;
+  double ahead = (double)avr->cycle / F_CPU_HZ - (wall_s() - g_wall0);
+  if (ahead > 0.0) {
+    struct timespec ts = {0, (long)(ahead * 1e9)};
+    nanosleep(&ts, NULL);
+  }
+  return when + avr_usec_to_cycles(avr, PACE_US);
+}
+
 int main(int argc, char** argv) {
   const char *script = NULL, *pty_link = NULL, *uart_log = NULL, *pulse_log = NULL, *elf = NULL;
   double duration = -1.0;
@@ -243,8 +261,8 @@ int main(int argc, char** argv) {
   }
 
   uint64_t end_cycle = duration > 0 ? (uint64_t)(duration * F_CPU_HZ) : UINT64_MAX;
-  double wall0 = wall_s();
-  unsigned iter = 0;
+  g_wall0 = wall_s();
+  if (pty_link) avr_cycle_timer_register_usec(g_avr, PACE_US, on_pace, NULL);
   int state = cpu_Running, rc = 0;
   while (!g_stop && g_avr->cycle < end_cycle) {
     if (script) {
@@ -262,13 +280,6 @@ int main(int argc, char** argv) {
               (unsigned long long)g_avr->cycle);
       rc = 3;
       break;
-    }
-    if (pty_link && (++iter & 0x3FFu) == 0) {
-      double ahead = (double)g_avr->cycle / F_CPU_HZ - (wall_s() - wall0);
-      if (ahead > 0.002) {
-        struct timespec ts = {0, (long)(ahead * 1e9)};
-        nanosleep(&ts, NULL);
-      }
     }
   }
   if (pty_link) {

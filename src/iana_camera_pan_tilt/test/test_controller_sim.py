@@ -9,7 +9,7 @@ import pytest
 
 from iana_camera_pan_tilt.controller import ArduinoController, ControllerConfig
 
-from firmware_sim import binary
+from iana_camera_pan_tilt.firmware_sim import binary
 
 
 class Sim:

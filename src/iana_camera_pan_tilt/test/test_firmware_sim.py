@@ -8,7 +8,7 @@ import pytest
 
 from iana_camera_pan_tilt import protocol as p
 
-from firmware_sim import expected_width_us, run
+from iana_camera_pan_tilt.firmware_sim import expected_width_us, run
 
 FAST = p.Config(0, 18000, 0, 18000, 60000, 1000, 100)   # 600°/s: any move settles within 7 frames
 DEFAULT = p.Config(0, 18000, 0, 18000, 10000, 1000, 100)

@@ -7,7 +7,7 @@ import pytest
 
 from iana_camera_pan_tilt import protocol as p
 
-from firmware_sim import binary
+from iana_camera_pan_tilt.firmware_sim import binary
 
 
 def firmware_dir():

@@ -13,10 +13,15 @@ from iana_camera_pan_tilt import protocol
 
 
 def bin_dir():
+    """$PAN_TILT_BIN_DIR, else the catkin devel/install lib dir of this package (where CMake puts them)."""
     d = os.environ.get('PAN_TILT_BIN_DIR')
-    if not d:
-        raise RuntimeError('PAN_TILT_BIN_DIR is not set: the firmware tests need the built ELF and harness')
-    return d
+    if d:
+        return d
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
+        candidate = os.path.join(prefix, 'lib', 'iana_camera_pan_tilt')
+        if prefix and os.path.exists(os.path.join(candidate, 'pan_tilt_sim')):
+            return candidate
+    raise RuntimeError('pan_tilt_sim not found: set PAN_TILT_BIN_DIR or source the catkin workspace')
 
 
 def binary(name):
