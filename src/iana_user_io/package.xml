@@ -25,4 +25,5 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>sensor_msgs</test_depend>
   <test_depend>chromium</test_depend>
+  <test_depend>iana_sim</test_depend>
 </package>
