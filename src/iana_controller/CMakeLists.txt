@@ -15,4 +15,6 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml")
   # The scripted day against fake navigation, speech and person-data servers.
   add_rostest(test/integration/scripted_day.test)
+  # The same controller with the real speech_node (muted), end to end through espeak-ng.
+  add_rostest(test/integration/controller_with_speech.test)
 endif()
