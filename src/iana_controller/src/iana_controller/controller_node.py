@@ -13,7 +13,8 @@ import iana_msgs.msg as msg
 import iana_msgs.srv as srv
 from iana_controller.controller import Controller, ControllerConfig, Ports
 from iana_controller.phrases import PhraseBook
-from iana_controller.ports import ActionPort, GoalHandle, GoalStatus, MapLabel, PendingStore, PersonStore, Pose, StoreResult
+from iana_controller.ports import (
+    ActionPort, GoalHandle, GoalStatus, MapLabel, PendingStore, PersonStore, Pose, StoreResult)
 from iana_controller.runner import FixedRateRunner
 from iana_controller.task_system import TaskSystem
 
@@ -39,7 +40,8 @@ class RosActionPort(ActionPort):
         if status is None:
             return False
         server = status._connection_header["callerid"]
-        if not (self.client.pub_goal.impl.has_connection(server) and self.client.pub_cancel.impl.has_connection(server)):
+        client = self.client
+        if not (client.pub_goal.impl.has_connection(server) and client.pub_cancel.impl.has_connection(server)):
             return False
         return any(c.callerid_pub == server for c in self.client.result_sub.impl.connections)
 

@@ -28,7 +28,8 @@ class PhraseBook:
             for template in templates:
                 used = {field for _, field, _, _ in string.Formatter().parse(template) if field is not None}
                 if not used <= allowed:
-                    raise ValueError("phrase %r uses %s; allowed: %s" % (template, sorted(used - allowed), sorted(allowed)))
+                    raise ValueError("phrase %r uses %s; allowed: %s"
+                                     % (template, sorted(used - allowed), sorted(allowed)))
         self.language = language
         self._table = {key: list(table[key]) for key in PHRASE_KEYS}
         self._turn = {key: 0 for key in PHRASE_KEYS}
