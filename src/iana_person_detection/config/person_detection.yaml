@@ -12,13 +12,13 @@ start_y: 0                      # px
 end_y: 300                      # px
 min_face_size: 40               # px (full resolution); smaller boxes are not embedded (too little detail)
 ignore_images_older_than: 1.0   # s; older frames are dropped unprocessed (buffered frames would lag behind)
-match_threshold: 0.5            # Euclidean, track mean to person mean: known vs unknown (benchmark: open set)
+match_threshold: 0.5            # mean Euclidean distance of a track's frames to a person mean: known if <= (benchmark: open set)
 min_track_frames: 5             # frames averaged before a face is called known/unknown (entered debounce)
 same_track_distance: 0.6        # Euclidean; a face continues a track when this close to its recent mean
 overlap_track_distance: 0.75    # Euclidean; ... or this close if its box overlaps the track's last box
 min_track_overlap: 0.3          # intersection over union that counts as "the same place as last frame"
 leave_timeout_sec: 2.0          # s out of view before "left" (debounces short occlusions and missed detections)
-min_confidence_update: 0.8      # confidence = 1 - distance/2; 0.8 = distance 0.4 to the person's mean (benchmark: update rule)
+min_confidence_update: 0.8      # confidence = 1 - distance/2; 0.8 = distance 0.4 to the person's mean (benchmark: 85 % of own frames, 0 of 108414 others)
 feature_update_interval_sec: 10.0   # s; at most one learnt vector per person per interval, so 30 vectors span minutes
 person_max_feature_vector_count: 30 # vectors per person in the local copy (the store enforces its own, same value)
 camera_timeout_sec: 5.0         # s without a processed image = camera stopped (error logged; leave timeouts then run on the clock)

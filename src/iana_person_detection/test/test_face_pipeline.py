@@ -85,10 +85,10 @@ def test_same_person_is_closer_than_different_people(embeddings):
 def test_track_means_identify_the_enrolled_person_and_reject_strangers(embeddings):
     kofi = embeddings["Kofi_Annan"]
     gallery = Gallery([KnownPerson(1, "Kofi", kofi[:5])])
-    person, distance = identify(gallery, kofi[5:].mean(axis=0), 0.5)
+    person, distance = identify(gallery, kofi[5:], 0.5)
     assert person.name == "Kofi" and distance < 0.4
     for stranger in PEOPLE[1:]:
-        assert identify(gallery, embeddings[stranger][:5].mean(axis=0), 0.5)[0] is None
+        assert identify(gallery, embeddings[stranger][:5], 0.5)[0] is None
 
 
 def test_pipeline_emits_known_then_unknown_and_both_leave(embeddings, embedder):

@@ -1,9 +1,10 @@
 """Matching face embeddings against the people IANA knows, and the feature-update rule.
 
 Distances are Euclidean between 128-d dlib embeddings. A person is represented by the mean of their
-stored vectors; a track (the same face over several frames) by the mean of its frame embeddings.
-The threshold 0.5 between those two means is what docs/benchmarks/iana_person_detection.md
-measured as the open-set operating point (known people named, strangers not greeted).
+stored vectors. A track (the same face over several frames) is compared by the mean of its frames'
+distances to that person mean; at 0.5 that named 100 % of known tracks correctly and 0 % of strangers
+in the open-set benchmark (docs/benchmarks/iana_person_detection.md), where the distance of the
+track's mean embedding named 10.7 % of strangers.
 
 Confidence is defined as in the thesis' code, confidence = 1 - distance / 2 (clipped to 0..1): the
 known threshold 0.5 is confidence 0.75, which was also the thesis' "known" level.
@@ -98,6 +99,21 @@ class Gallery:
         second = float(distances[order[1]]) if len(order) > 1 else float("inf")
         return Match(self._persons[int(self._ids[order[0]])], float(distances[order[0]]), second)
 
+    def match_track(self, embeddings: np.ndarray) -> Match:
+        """The person with the smallest mean distance from the (n, 128) frame embeddings to its mean.
+
+        Averaging distances, not embeddings: the mean of several frames of a stranger drifts towards
+        the centre of face space and so towards every stored mean, the mean distance does not
+        (benchmark: 10.7 % vs 0.1 % of strangers named at 0.5).
+        """
+        if not len(self._ids):
+            return Match(None, float("inf"), float("inf"))
+        frames = np.reshape(np.asarray(embeddings, dtype=np.float32), (-1, EMBEDDING_SIZE))
+        distances = np.linalg.norm(frames[:, None, :] - self._means[None, :, :], axis=2).mean(axis=0)
+        order = np.argsort(distances)
+        second = float(distances[order[1]]) if len(order) > 1 else float("inf")
+        return Match(self._persons[int(self._ids[order[0]])], float(distances[order[0]]), second)
+
     def distance_to(self, person_id: int, embedding: np.ndarray) -> float:
         """Distance from embedding to one person's mean (inf if unknown or without vectors)."""
         person = self._persons.get(person_id)
@@ -106,9 +122,10 @@ class Gallery:
         return float(np.linalg.norm(person.mean - np.asarray(embedding, dtype=np.float32)))
 
 
-def identify(gallery: Gallery, track_mean: np.ndarray, threshold: float) -> Tuple[Optional[KnownPerson], float]:
-    """The known person whose mean lies within threshold of track_mean, else None; with the distance."""
-    match = gallery.match(track_mean)
+def identify(gallery: Gallery, track_embeddings: np.ndarray, threshold: float) -> Tuple[Optional[KnownPerson], float]:
+    """The known person whose mean frame distance from the track's (n, 128) embeddings is at most
+    threshold, else None; with that distance."""
+    match = gallery.match_track(track_embeddings)
     if match.person is not None and match.distance <= threshold:
         return match.person, match.distance
     return None, match.distance

@@ -21,7 +21,7 @@ PENDING, KNOWN, UNKNOWN = "pending", "known", "unknown"
 class TrackerConfig:
     """Tracker parameters (times in seconds of the image stamps)."""
 
-    match_threshold: float = 0.5          # track mean to person mean, see face_matching
+    match_threshold: float = 0.5          # mean frame distance to a person mean, see face_matching
     min_track_frames: int = 5             # frames averaged before deciding known / unknown
     same_track_distance: float = 0.6      # a frame continues a track within this distance
     overlap_track_distance: float = 0.75  # ... or within this one if its box overlaps the track's last box
@@ -61,7 +61,7 @@ class PersonEntered:
     stamp: float
     detection_index: int          # which detection of the observed frame triggered it
     face_vectors: np.ndarray      # the track's embeddings so far (n, 128)
-    distance: float               # track mean to the nearest person mean
+    distance: float               # mean frame distance to the nearest person mean
 
 
 @dataclass
@@ -172,7 +172,7 @@ class PersonTracker:
     def _maybe_decide(self, track: Track, stamp: float, index: int) -> Optional[PersonEntered]:
         if not self.gallery_ready or len(track.embeddings) < self.config.min_track_frames:
             return None
-        person, distance = identify(self.gallery, track.mean(), self.config.match_threshold)
+        person, distance = identify(self.gallery, np.vstack(track.embeddings), self.config.match_threshold)
         track.state = KNOWN if person is not None else UNKNOWN
         track.person = person
         track.distance = distance
