@@ -39,4 +39,5 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "env PAN_TILT_BIN_DIR=${PAN_TILT_BIN_DIR} PAN_TILT_FIRMWARE_DIR=${PAN_TILT_FIRMWARE_DIR} ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml"
     DEPENDENCIES pan_tilt_firmware)
   add_rostest(test/integration/firmware_in_the_loop.test DEPENDENCIES pan_tilt_firmware)
+  add_rostest(test/integration/tracking_in_the_loop.test DEPENDENCIES pan_tilt_firmware)
 endif()

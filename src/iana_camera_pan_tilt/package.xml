@@ -28,6 +28,7 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>simavr</test_depend>
 </package>
