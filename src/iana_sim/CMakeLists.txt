@@ -6,7 +6,7 @@ find_package(catkin REQUIRED COMPONENTS rospy)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS nodes/simulator_node
+catkin_install_python(PROGRAMS nodes/simulator_node scripts/benchmark_sim scripts/measure_sim_speed
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -57,7 +57,7 @@ wide_camera:                  # ZED-class wide camera on the pan/tilt head (thes
   hfov: 1.9199                # rad (110 deg), measured in the thesis
   vfov: 0.9425                # rad (54 deg), measured in the thesis
   distortion_model: equidistant   # the only lens model giving 110 x 54 deg on 16:9 with near-square pixels
-  blur_sigma: 0.7             # px, focus blur
+  blur_sigma: 0.0             # px; the remap from the coarser level image already blurs by about one pixel
   noise_std: 3.0              # grey levels of sensor noise
   exposure_variation: 0.06    # relative brightness change between frames (auto exposure)
   max_range: 40.0             # m, walls farther away are not drawn (the office is 30 m long)

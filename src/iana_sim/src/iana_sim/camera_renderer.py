@@ -134,7 +134,8 @@ class CameraRenderer:
         if self.spec.blur_sigma > 0:
             out = cv2.GaussianBlur(out, (0, 0), self.spec.blur_sigma)
         gain = 1.0 + self.spec.exposure_variation * (2.0 * self.rng.random() - 1.0)
-        out = cv2.convertScaleAbs(out, alpha=gain)
+        lut = np.clip(np.arange(256) * gain, 0, 255).astype(np.uint8)
+        out = cv2.LUT(out, lut)
         h, w = out.shape[:2]
         oy, ox = self.rng.integers(0, 64, 2)
         out = cv2.add(out, self._noise_up[oy:oy + h, ox:ox + w])
@@ -146,7 +147,16 @@ class CameraRenderer:
         dirs = np.column_stack([cy_ + vc.tan_cols * sy_, sy_ - vc.tan_cols * cy_]) / vc.col_norm[:, None]
         origin = np.array([x, y])
         max_range = self.spec.max_range
-        r, seg = cast_rays_segments(origin, dirs, self.world.walls, max_range)
+        walls = self.world.walls
+        index = np.arange(len(walls))
+        if len(walls):
+            # Segments entirely behind the image plane cannot be seen (the view is under 180 deg wide).
+            f0 = (walls[:, 0] - x) * cy_ + (walls[:, 1] - y) * sy_
+            f1 = (walls[:, 2] - x) * cy_ + (walls[:, 3] - y) * sy_
+            keep = (f0 > 0) | (f1 > 0)
+            walls, index = walls[keep], index[keep]
+        r, seg_local = cast_rays_segments(origin, dirs, walls, max_range)
+        seg = np.where(seg_local >= 0, index[np.maximum(seg_local, 0)] if len(index) else -1, -1)
         colors = np.where((seg >= 0)[:, None], self._wall_colors[np.maximum(seg, 0)] if len(self._wall_colors)
                           else _WALL_PALETTE[0], _WALL_PALETTE[0])
         if len(self.world.walls):
@@ -156,6 +166,7 @@ class CameraRenderer:
             e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-9)
             incidence = np.abs(dirs[:, 0] * e[:, 1] - dirs[:, 1] * e[:, 0])
             colors = colors * (0.7 + 0.3 * incidence)[:, None]
+        closer = None
         if self.state.grid is not None:
             rg = self.state.grid.cast_rays(origin, dirs, max_range)
             closer = rg < r
@@ -169,17 +180,34 @@ class CameraRenderer:
             bottom = np.where(hit, vc.cy + vc.f * z / depth, vc.cy)
         img = vc.base(z)
         height = img.shape[0]
+        # Walls right in front of the camera project far outside the image; clipping keeps coordinates small.
+        top = np.clip(top, -2.0 * height, 3.0 * height)
+        bottom = np.clip(bottom, -2.0 * height, 3.0 * height)
         top_i = np.clip(np.ceil(top - 0.5), 0, height).astype(np.int32)
         bottom_i = np.clip(np.ceil(bottom - 0.5), 0, height).astype(np.int32)
         horizon = int(np.clip(math.ceil(vc.cy - 0.5), 0, height))
-        colors_u8 = np.clip(colors, 0, 255).astype(np.uint8)
-        outside = _OUTSIDE_BGR.astype(np.uint8)
-        # One slice per column: measured faster than full-image masks (which touch every pixel three times).
-        for u in range(img.shape[1]):
-            if hit[u]:
-                img[top_i[u]:bottom_i[u], u] = colors_u8[u]
+        colors_u8 = np.clip(colors, 0, 255).astype(np.int64)
+        # A flat wall projects to a trapezoid in a level pinhole image (top and bottom rows are linear in u),
+        # so each run of columns hitting the same segment is one polygon fill.
+        label = np.where(hit, np.where(seg >= 0, seg, -2), -1)
+        if self.state.grid is not None:
+            label = np.where(hit & closer, -2, label)
+        starts = np.flatnonzero(np.diff(label, prepend=label[0] - 1))
+        ends = np.append(starts[1:], len(label))
+        outside = tuple(int(c) for c in _OUTSIDE_BGR)
+        scale = 16.0   # 4 bits of sub-pixel precision for the polygon corners
+        for a, b in zip(starts, ends):
+            kind = label[a]
+            if kind >= 0:
+                m = (a + b - 1) // 2
+                pts = np.array([[a, top[a]], [b, top[b - 1]], [b, bottom[b - 1]], [a, bottom[a]]]) * scale
+                cv2.fillConvexPoly(img, np.round(pts).astype(np.int32), tuple(int(c) for c in colors_u8[m]),
+                                   lineType=cv2.LINE_8, shift=4)
+            elif kind == -1:
+                img[:horizon, a:b] = outside
             else:
-                img[:horizon, u] = outside
+                for u in range(a, b):   # occupancy-grid hits are not planar: column by column
+                    img[top_i[u]:bottom_i[u], u] = colors_u8[u]
         zbuf = np.where(hit, depth, np.inf)
         return img, zbuf
 

@@ -39,7 +39,7 @@ class CameraConfig:
     hfov: float = math.radians(110.0)   # rad, across the image
     vfov: float = math.radians(54.0)    # rad
     distortion_model: str = 'equidistant'   # a 110 deg lens is a fisheye: r = f * theta
-    blur_sigma: float = 0.7          # px
+    blur_sigma: float = 0.0          # px; 0: the remap from the coarser level image already blurs by about a pixel
     noise_std: float = 3.0           # grey levels
     exposure_variation: float = 0.06
     max_range: float = 40.0          # m, walls farther away are not drawn

@@ -34,7 +34,8 @@ class Lidar:
         self.beam_angles = self.angle_min + self.angle_increment * np.arange(c.num_beams)   # laser frame
         base_angles = wrap_angle(self.beam_angles + c.mount_yaw)
         self.dead = np.abs(wrap_angle(base_angles - c.dead_angle_center)) < 0.5 * c.dead_angle_width
-        self._base_angles = base_angles
+        self._base_cos = np.cos(base_angles)
+        self._base_sin = np.sin(base_angles)
 
     def true_ranges(self, world_state, x, y, yaw):
         """Noise-free ranges [m] from the robot pose (x, y, yaw) (range_max where nothing is hit)."""
@@ -42,8 +43,10 @@ class Lidar:
         cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
         origin = np.array([x + cos_yaw * c.mount_x - sin_yaw * c.mount_y,
                            y + sin_yaw * c.mount_x + cos_yaw * c.mount_y])
-        angles = self._base_angles + yaw
-        directions = np.column_stack([np.cos(angles), np.sin(angles)])
+        # Beam directions: the fixed base-frame directions rotated by the robot's yaw.
+        directions = np.empty((c.num_beams, 2))
+        directions[:, 0] = self._base_cos * cos_yaw - self._base_sin * sin_yaw
+        directions[:, 1] = self._base_cos * sin_yaw + self._base_sin * cos_yaw
         walls = world_state.world.walls
         if len(walls):
             # Only segments that come within range can be hit; in a large office that is a small subset.
@@ -51,6 +54,9 @@ class Lidar:
             walls = walls[near]
         ranges, _ = cast_rays_segments(origin, directions, walls, c.range_max)
         centers, radii = world_state.people_circles()
+        if len(centers):
+            near = np.hypot(centers[:, 0] - origin[0], centers[:, 1] - origin[1]) - radii < c.range_max
+            centers, radii = centers[near], radii[near]
         if len(centers):
             ranges = np.minimum(ranges, cast_rays_circles(origin, directions, centers, radii, c.range_max))
         if world_state.grid is not None:
@@ -61,10 +67,9 @@ class Lidar:
         """One scan as float32 ranges with noise, dropouts, limits and the dead angle applied."""
         c = self.config
         true = self.true_ranges(world_state, x, y, yaw)
-        ranges = true + rng.normal(0.0, 1.0, true.shape) * (c.range_noise_fraction * true)
+        ranges = true * (1.0 + c.range_noise_fraction * rng.standard_normal(true.shape))
         dropout = rng.random(true.shape) < c.dropout_probability
-        no_return = true >= c.range_max
-        ranges = np.where(no_return | (ranges > c.range_max), np.inf, ranges)
-        ranges = np.where(ranges < c.range_min, -np.inf, ranges)
-        ranges = np.where(dropout | self.dead, np.nan, ranges)
+        ranges[(true >= c.range_max) | (ranges > c.range_max)] = np.inf
+        ranges[ranges < c.range_min] = -np.inf
+        ranges[dropout | self.dead] = np.nan
         return ranges.astype(np.float32)
