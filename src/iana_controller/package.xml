@@ -17,6 +17,7 @@
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>iana_speech</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

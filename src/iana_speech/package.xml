@@ -14,5 +14,6 @@
   <exec_depend>espeak-ng</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -166,6 +166,18 @@ def test_go_to_label_resolves_against_the_map_labels(rig):
     assert rig.ports.go_to.last.goal == GoToGoal(Pose("map", 9.0, 9.0))
 
 
+def test_go_to_label_uses_labels_that_arrive_while_it_waits(rig):
+    rig.controller.go_to(Pose("map", 1.0, 1.0), rig.now)
+    rig.tick()
+    rig.controller.go_to_label("5.2C", rig.now)  # queued behind the GoTo
+    rig.tick()
+    rig.controller.map_labels([MapLabel("5.2C", Pose("map", 3.0, 4.0))])
+    rig.ports.go_to.last.finish(True)
+    rig.tick()
+    assert rig.ports.go_to.last.goal == GoToGoal(Pose("map", 3.0, 4.0))
+    assert rig.errors == []
+
+
 def test_go_to_label_unknown_is_a_spoken_and_reported_error(rig):
     rig.controller.map_labels([MapLabel("5.2C", Pose("map", 3.0, 4.0))])
     rig.controller.go_to_label("Mensa", rig.now)

@@ -67,8 +67,9 @@ class Controller:
         problem = validation.label_problem(label)
         if problem:
             return self._reject("go_to_label", problem)
-        task = GoToLabelTask(label, self._labels.get, self._ports.go_to, self._ports.say, self._phrases,
-                             self._config.server_timeout)
+        # Looked up when the task starts, in the newest table: the label may be read meanwhile.
+        task = GoToLabelTask(label, lambda text: self._labels.get(text), self._ports.go_to, self._ports.say,
+                             self._phrases, self._config.server_timeout)
         return self._system.submit(task, now)
 
     def cancel(self, task_id):
