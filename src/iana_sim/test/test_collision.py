@@ -116,3 +116,21 @@ cliffs:
     assert (1, CLIFF_CLIFF) == cliff[0][:2]          # the centre sensor reaches the edge first
     assert {w for w, s in drops if s == WHEEL_DROPPED} == {0, 1}
     assert 5.0 <= sim.pose.x < 5.1                   # stuck where the wheels went over the edge
+
+
+def test_robot_can_back_away_from_a_person_who_walked_into_it():
+    # The person walks through the robot's position; while overlapping, only moves that increase the gap work.
+    world = box_room(size=10.0, start='[5.0, 5.0, 0.0]', extra="""
+people:
+  - name: P
+    faces: none
+    speed: 0.5
+    radius: 0.25
+    path: [{x: 5.3, y: 5.0, pause: 100.0}]
+""")
+    sim = Simulator(world, SimConfig(), seed=0)
+    assert sim.state.clearance(5.0, 5.0, 0.18)[0] < 0    # overlapping from the start
+    _, collided = _drive(sim, 0.3, 0.0, 20)               # towards the person: blocked
+    assert collided and sim.pose.x == 5.0
+    _drive(sim, -0.3, 0.0, 100)                           # away from the person: free
+    assert sim.pose.x < 5.3 - 0.25 - 0.18

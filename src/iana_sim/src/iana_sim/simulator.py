@@ -121,6 +121,10 @@ class Simulator:
         radius = c.kobuki.radius
         new_pose = integrate_arc(self.pose, self.drive.v, self.drive.w, dt)
         gap, bearing = self.state.clearance(new_pose.x, new_pose.y, radius)
+        if gap < 0.0 and self.state.clearance(self.pose.x, self.pose.y, radius)[0] < gap:
+            # Already overlapping (a person walked into the robot): moves that increase the gap are allowed,
+            # so the robot can always get free.
+            gap = 0.0
         if gap < 0.0:
             # Contact: the Kobuki stops where it touched; what it measured is the motion up to here (none).
             result.collided = True
