@@ -9,13 +9,16 @@ cd "$ROOT"
 BUILD=1
 [ "${1:-}" = "--no-build" ] && BUILD=0
 
-log() { printf '[setup] %s\n' "$*"; }
+log() { printf '[setup %4ds] %s\n' "$SECONDS" "$*"; }
 
 # --- Debian packages -------------------------------------------------------------------------------
 mapfile -t APT_PACKAGES < <(sed -e 's/#.*//' scripts/apt-packages.txt | tr ' ' '\n' | sed '/^$/d')
+# One dpkg-query for all packages keeps the check of a set-up machine under a second.
+mapfile -t installed < <(dpkg-query -W -f='${Package} ${Status}\n' "${APT_PACKAGES[@]}" 2>/dev/null |
+                         awk '$NF == "installed" {print $1}')
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "ok installed" || missing+=("$pkg")
+  [[ " ${installed[*]} " == *" $pkg "* ]] || missing+=("$pkg")
 done
 if [ "${#missing[@]}" -gt 0 ]; then
   if [ "$(id -u)" != 0 ]; then
@@ -55,3 +58,4 @@ if [ "$BUILD" = 1 ]; then
   log "building the workspace (catkin_make)"
   catkin_make -j2 -DCMAKE_BUILD_TYPE=Release
 fi
+log "done"
