@@ -19,7 +19,12 @@ class FirmwareInTheLoop(unittest.TestCase):
         cls.joints = None
         rospy.Subscriber('iana/camera/pan_tilt', PanTilt, cls.on_state)
         rospy.Subscriber('joint_states', JointState, cls.on_joints)
-        cls.cmd = rospy.Publisher('iana/camera/set_pan_tilt', PanTilt, queue_size=1)
+        # Latched, and connected before the first command: a message published before the
+        # subscriber connects would otherwise be lost.
+        cls.cmd = rospy.Publisher('iana/camera/set_pan_tilt', PanTilt, queue_size=1, latch=True)
+        deadline = time.monotonic() + 30.0
+        while cls.cmd.get_num_connections() == 0 and time.monotonic() < deadline:
+            time.sleep(0.05)
 
     @classmethod
     def on_state(cls, msg):
