@@ -67,8 +67,9 @@ def throughput():
     # could not keep up and the receive buffer would overrun (the firmware then NAKs OVERFLOW).
     for name, frame, n, spacing_ms in (('GET_STATE -> STATE', p.get_state(9), 3000, 1.7),
                                        ('SET_GOAL -> ACK', p.set_goal(9, 4500, 9000), 3000, 0.0)):
-        inputs = [(i * spacing_ms, frame) for i in range(n)] if spacing_ms else [(0, frame * n)]
-        t_feed = n * max(len(frame) / LINE_BYTES_PER_S, spacing_ms / 1000.0)
+        # From t = 5 ms: at t = 0 the firmware has not enabled its UART yet.
+        inputs = [(5 + i * spacing_ms, frame) for i in range(n)] if spacing_ms else [(5, frame * n)]
+        t_feed = 0.005 + n * max(len(frame) / LINE_BYTES_PER_S, spacing_ms / 1000.0)
         r = run(inputs, t_feed + 0.5)
         replies = [f for f in r.frames if f.frame.seq == 9]
         span = (replies[-1].t_us - replies[0].t_us) / 1e6
