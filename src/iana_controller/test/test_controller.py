@@ -100,6 +100,21 @@ def test_unknown_person_is_greeted_asked_and_stored(rig):
     assert rig.errors == []
 
 
+def test_a_person_who_introduced_themself_gets_a_goodbye_by_name(rig):
+    rig.controller.unknown_person_entered(42, FACES, rig.now)
+    rig.tick()
+    rig.finish_say()
+    rig.finish_say()
+    rig.controller.person_name(42, "Grace")
+    rig.tick()
+    rig.finish_say()
+    assert rig.system.tasks() == []
+    rig.controller.unknown_person_left(42, rig.now)
+    rig.tick()
+    assert rig.running().type_name == "GoodbyeKnown"
+    assert rig.ports.say.last.goal.text == "Tschüss, Grace!"
+
+
 def test_get_to_know_ends_without_storing_anything_when_the_person_leaves(rig):
     rig.controller.unknown_person_entered(42, FACES, rig.now)
     rig.tick()

@@ -42,6 +42,7 @@ class Controller:
         self._labels = {}             # normalised text -> ports.MapLabel; replaced whole
         self._present_known = set()   # person ids (database) currently in view
         self._present_unknown = set()  # tracker ids currently in view
+        self._named = {}  # tracker id -> (database id, name) of unknown persons stored while in view
 
     # ---------------------------------------------------------------- user commands
     def explore(self, until, now):
@@ -172,7 +173,11 @@ class Controller:
             # Thesis §3.9.2.5: stop asking for the name of someone who is gone.
             asked = self._cancel_for_person(GetToKnowTask, person_id)
             greeted = self._cancel_for_person(GreetUnknownTask, person_id)
-            if not greeted:
+            named = self._named.pop(person_id, None)
+            if named is not None:  # introduced themself meanwhile: say goodbye by name
+                self._system.submit(GoodbyeKnownTask(named[0], named[1], self._phrases, self._ports.say,
+                                                     self._config.server_timeout), now)
+            elif not greeted:
                 self._system.submit(GoodbyeUnknownTask(person_id, self._phrases, self._ports.say,
                                                        self._config.server_timeout), now)
             if asked:
@@ -199,7 +204,11 @@ class Controller:
         return None
 
     def task_finished(self, task):
-        """Wire to TaskSystem(on_finished=...): a failed task is an error the user should see."""
+        """Wire to TaskSystem(on_finished=...) (runs on the task thread): a failed task is an error
+        the user should see; a stored person is remembered for a goodbye by name."""
         outcome = task.outcome
+        if isinstance(task, GetToKnowTask) and task.stored_person_id is not None \
+                and task.person_id in self._present_unknown:
+            self._named[task.person_id] = (task.stored_person_id, task.name)
         if not outcome.succeeded and not outcome.cancelled:
             self._report_error(task.type_name, outcome.reason)

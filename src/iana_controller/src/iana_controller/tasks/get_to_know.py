@@ -34,6 +34,11 @@ class GetToKnowTask(IanaTask):
     def phase(self):
         return self._phase
 
+    @property
+    def name(self):
+        """The name offered for this person, None until one arrived."""
+        return self._name
+
     def offer_name(self, name):
         """The validated name the user typed for this person (may arrive in any state)."""
         if self._name is None:
