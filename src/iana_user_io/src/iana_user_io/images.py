@@ -28,16 +28,27 @@ class ImageError(ValueError):
     """Image data that cannot be converted (unknown encoding, short buffer, bad size)."""
 
 
+def _grey_table() -> np.ndarray:
+    # Indexed by the cell's byte (int8 viewed as uint8): 0..100 = occupancy, 255 = -1 (unknown).
+    table = np.full(256, UNKNOWN_GREY, dtype=np.uint8)
+    occupancy = np.arange(101)
+    table[:101] = FREE_GREY - (occupancy * FREE_GREY + 50) // 100
+    # Values outside -1..100 are invalid per OccupancyGrid; they stay "unknown" rather than guessed.
+    return table
+
+
+_GREY = _grey_table()
+
+
 def occupancy_to_grey(data: Sequence[int], width: int, height: int) -> np.ndarray:
     """Returns the height x width uint8 grey image of an occupancy grid, +y up (row 0 = last grid row)."""
-    cells = np.asarray(data, dtype=np.int16)
+    cells = np.asarray(data)
     if cells.size != width * height or width <= 0 or height <= 0:
         raise ImageError("grid of %dx%d cells has %d values" % (width, height, cells.size))
-    cells = cells.reshape(height, width)
-    clipped = np.clip(cells, 0, 100)
-    grey = (FREE_GREY - (clipped * FREE_GREY + 50) // 100).astype(np.uint8)
-    # Values outside -1..100 are invalid per OccupancyGrid; show them as unknown rather than guess.
-    grey[(cells < 0) | (cells > 100)] = UNKNOWN_GREY
+    if cells.dtype != np.int8:
+        # Out-of-range ints (e.g. 300 in a list) must not wrap into valid occupancies.
+        cells = np.where((cells < -1) | (cells > 100), -1, cells).astype(np.int8)
+    grey = _GREY[cells.view(np.uint8)].reshape(height, width)
     return np.ascontiguousarray(grey[::-1])
 
 

@@ -7,6 +7,7 @@ when changed, bounded rate); the map PNG is encoded on the timer thread, not in 
 """
 import math
 import os
+import signal
 import threading
 
 import rospkg
@@ -18,6 +19,7 @@ from iana_msgs.msg import (Explore, ExploreRandom, GoTo, GoToLabel, MapLabels, P
 from nav_msgs.msg import OccupancyGrid, Path
 from std_msgs.msg import UInt32
 from twisted.internet import reactor
+from twisted.internet.error import ReactorNotRunning
 
 from iana_user_io import images, msg_conversion
 from iana_user_io.grid import Pose2D
@@ -270,6 +272,17 @@ def main():
         rospy.logfatal("user_io_node: cannot start: %s" % error)
         rospy.signal_shutdown(str(error))
         raise SystemExit(1)
-    rospy.on_shutdown(lambda: reactor.callFromThread(reactor.stop))
+    def stop(*_args):
+        def stop_once():
+            try:
+                reactor.stop()
+            except ReactorNotRunning:
+                pass
+        reactor.callFromThread(stop_once)
+
+    rospy.on_shutdown(stop)
+    # Twisted leaves SIGINT alone if it was inherited as ignored (background jobs of a script);
+    # Ctrl-C and roslaunch's first SIGINT must still stop the node.
+    signal.signal(signal.SIGINT, stop)
     reactor.run()
     rospy.signal_shutdown("reactor stopped")
