@@ -1,0 +1,243 @@
+"""Fusing repeated sightings of door signs into one sign each, and turning signs into map labels (ROS-free)."""
+
+import math
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+from .lexicon import normalize_spaces
+
+KIND_ROOM_NUMBER = 0  # iana_msgs/MapLabel values
+KIND_NAME_LINE = 1
+LABELS_PER_SIGN = 16  # label id = sign id * LABELS_PER_SIGN + index: stable while a sign keeps its texts
+
+
+@dataclass(frozen=True)
+class Sighting:
+    """One reading of one sign, already placed in the map frame."""
+
+    room_number: str               # '' when only name lines were read
+    name_lines: Tuple[str, ...]
+    x: float                       # m
+    y: float
+    z: float
+    yaw: float                     # rad, out of the wall
+    approach_x: float
+    approach_y: float
+    approach_yaw: float
+    confidence: float              # 0..1
+    stamp: float = 0.0             # s
+
+
+@dataclass(frozen=True)
+class FusionConfig:
+    association_radius: float = 0.6  # m; sightings closer than this to a sign are that sign (doors are >= 0.9 m apart)
+    min_sightings: int = 2           # a sign becomes a label after this many readings (one misreading is not a label)
+    min_line_support: float = 0.5    # a name line must be in this share of the sign's sightings
+
+
+@dataclass
+class FusedSign:
+    id: int
+    x: float = 0.0
+    y: float = 0.0
+    z: float = 0.0
+    sin_yaw: float = 0.0
+    cos_yaw: float = 0.0
+    approach_x: float = 0.0
+    approach_y: float = 0.0
+    weight: float = 0.0
+    sightings: int = 0
+    stamp: float = 0.0
+    room_votes: Dict[str, float] = field(default_factory=dict)
+    line_votes: Dict[str, float] = field(default_factory=dict)
+    line_counts: Dict[str, int] = field(default_factory=dict)
+    line_order: Dict[str, float] = field(default_factory=dict)  # mean index on the sign: keeps the top-down order
+
+    @property
+    def yaw(self) -> float:
+        return math.atan2(self.sin_yaw, self.cos_yaw)
+
+    @property
+    def approach_yaw(self) -> float:
+        return math.atan2(-self.sin_yaw, -self.cos_yaw)
+
+    @property
+    def confidence(self) -> float:
+        return self.weight / self.sightings if self.sightings else 0.0
+
+    @property
+    def room_number(self) -> str:
+        if not self.room_votes:
+            return ''
+        return max(sorted(self.room_votes), key=lambda r: self.room_votes[r])
+
+    def name_lines(self, min_support: float) -> List[str]:
+        kept = [line for line, count in self.line_counts.items() if count >= min_support * self.sightings]
+        return sorted(kept, key=lambda line: (self.line_order[line], line))
+
+    def add(self, s: Sighting) -> None:
+        w = max(1e-3, s.confidence)
+        total = self.weight + w
+        self.x = (self.x * self.weight + s.x * w) / total
+        self.y = (self.y * self.weight + s.y * w) / total
+        self.z = (self.z * self.weight + s.z * w) / total
+        self.approach_x = (self.approach_x * self.weight + s.approach_x * w) / total
+        self.approach_y = (self.approach_y * self.weight + s.approach_y * w) / total
+        self.sin_yaw += w * math.sin(s.yaw)
+        self.cos_yaw += w * math.cos(s.yaw)
+        self.weight = total
+        self.sightings += 1
+        self.stamp = max(self.stamp, s.stamp)
+        if s.room_number:
+            self.room_votes[s.room_number] = self.room_votes.get(s.room_number, 0.0) + w
+        for index, line in enumerate(s.name_lines):
+            count = self.line_counts.get(line, 0)
+            self.line_order[line] = (self.line_order.get(line, 0.0) * count + index) / (count + 1)
+            self.line_counts[line] = count + 1
+            self.line_votes[line] = self.line_votes.get(line, 0.0) + w
+
+
+@dataclass(frozen=True)
+class Label:
+    id: int
+    kind: int
+    text: str
+    x: float
+    y: float
+    z: float
+    yaw: float
+    approach_x: float
+    approach_y: float
+    approach_yaw: float
+
+
+class DoorSignMap:
+    """All door signs seen so far. Not thread-safe: the node owns it behind one lock."""
+
+    def __init__(self, config: FusionConfig):
+        self.config = config
+        self.signs: List[FusedSign] = []
+        self._next_id = 1
+
+    def add(self, sighting: Sighting) -> FusedSign:
+        """Adds a sighting to the nearest sign within the association radius, or starts a new sign."""
+        best, best_distance = None, self.config.association_radius
+        for sign in self.signs:
+            distance = math.hypot(sign.x - sighting.x, sign.y - sighting.y)
+            if distance <= best_distance:
+                best, best_distance = sign, distance
+        if best is None:
+            best = FusedSign(id=self._next_id)
+            self._next_id += 1
+            self.signs.append(best)
+        best.add(sighting)
+        return best
+
+    def confirmed(self) -> List[FusedSign]:
+        return [s for s in self.signs if s.sightings >= self.config.min_sightings]
+
+    def labels(self) -> List[Label]:
+        labels = []
+        for sign in self.confirmed():
+            texts = []
+            if sign.room_number:
+                texts.append((0, KIND_ROOM_NUMBER, sign.room_number))
+            for index, line in enumerate(sign.name_lines(self.config.min_line_support), 1):
+                texts.append((index, KIND_NAME_LINE, line))
+            for index, kind, text in texts[:LABELS_PER_SIGN]:
+                labels.append(Label(sign.id * LABELS_PER_SIGN + index, kind, text, sign.x, sign.y, sign.z, sign.yaw,
+                                    sign.approach_x, sign.approach_y, sign.approach_yaw))
+        return labels
+
+    # -- persistence as plain data (the store writes it atomically) --------------------------------------
+    def to_dict(self) -> dict:
+        return {'version': 1, 'next_id': self._next_id, 'signs': [_sign_to_dict(s) for s in self.signs]}
+
+    @classmethod
+    def from_dict(cls, data: dict, config: FusionConfig) -> 'DoorSignMap':
+        if not isinstance(data, dict) or data.get('version') != 1 or not isinstance(data.get('signs'), list):
+            raise ValueError('not a version-1 door-sign file')
+        result = cls(config)
+        for entry in data['signs']:
+            sign = _sign_from_dict(entry)
+            result.signs.append(sign)
+        ids = [s.id for s in result.signs]
+        if len(set(ids)) != len(ids) or any(i <= 0 for i in ids):
+            raise ValueError('duplicate or invalid sign ids')
+        result._next_id = max([int(data.get('next_id', 1))] + [i + 1 for i in ids])
+        return result
+
+
+_FLOATS = ('x', 'y', 'z', 'sin_yaw', 'cos_yaw', 'approach_x', 'approach_y', 'weight', 'stamp')
+
+
+def _sign_to_dict(sign: FusedSign) -> dict:
+    data = {name: getattr(sign, name) for name in _FLOATS}
+    data.update(id=sign.id, sightings=sign.sightings, room_votes=sign.room_votes, line_votes=sign.line_votes,
+                line_counts=sign.line_counts, line_order=sign.line_order)
+    return data
+
+
+def _sign_from_dict(data: dict) -> FusedSign:
+    sign = FusedSign(id=int(data['id']), sightings=int(data['sightings']))
+    for name in _FLOATS:
+        value = float(data[name])
+        if not math.isfinite(value):
+            raise ValueError('non-finite %s in sign %d' % (name, sign.id))
+        setattr(sign, name, value)
+    sign.room_votes = {str(k): float(v) for k, v in data['room_votes'].items()}
+    sign.line_votes = {str(k): float(v) for k, v in data['line_votes'].items()}
+    sign.line_counts = {str(k): int(v) for k, v in data['line_counts'].items()}
+    sign.line_order = {str(k): float(v) for k, v in data['line_order'].items()}
+    if set(sign.line_counts) != set(sign.line_order):
+        raise ValueError('inconsistent name lines in sign %d' % sign.id)
+    return sign
+
+
+def group_texts(texts: Sequence[Tuple[int, str, Tuple[int, int, int, int], float]]):
+    """Splits one image's texts into signs: each room number with the name lines closest to it.
+
+    texts: (kind, text, (x_min, y_min, x_max, y_max), confidence). Returns a list of
+    (room_number, [name lines top-down], union box, mean confidence). Name lines without any room number
+    in the image form one sign of their own.
+    """
+    rooms = [t for t in texts if t[0] == KIND_ROOM_NUMBER and t[1]]
+    lines = [t for t in texts if t[0] == KIND_NAME_LINE and t[1]]
+    groups = [[room] for room in rooms]
+    orphans = []
+    for line in lines:
+        if not groups:
+            orphans.append(line)
+            continue
+        lx, ly = _centre(line[2])
+        nearest = min(groups, key=lambda g: math.hypot(_centre(g[0][2])[0] - lx, _centre(g[0][2])[1] - ly))
+        nearest.append(line)
+    if orphans:
+        groups.append(orphans)
+    result = []
+    for group in groups:
+        room = group[0][1] if group[0][0] == KIND_ROOM_NUMBER else ''
+        names = [normalize_spaces(t[1]) for t in sorted(group, key=lambda t: t[2][1]) if t[0] == KIND_NAME_LINE]
+        box = (min(t[2][0] for t in group), min(t[2][1] for t in group),
+               max(t[2][2] for t in group), max(t[2][3] for t in group))
+        confidence = sum(t[3] for t in group) / len(group)
+        result.append((room, names, box, confidence))
+    return result
+
+
+def _centre(box):
+    return (box[0] + box[2]) / 2.0, (box[1] + box[3]) / 2.0
+
+
+def find_label(labels: Sequence[Label], query: str) -> Optional[Label]:
+    """The label a GoToLabel text means: case- and whitespace-insensitive, umlauts folded as a fallback."""
+    from .lexicon import fold
+    wanted = ' '.join(query.split()).lower()
+    for label in labels:
+        if ' '.join(label.text.split()).lower() == wanted:
+            return label
+    folded = fold(query)
+    for label in labels:
+        if fold(label.text) == folded:
+            return label
+    return None

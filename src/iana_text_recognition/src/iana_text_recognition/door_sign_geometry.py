@@ -1,0 +1,190 @@
+"""Where a read sign hangs: the camera ray through the sign's pixel meets a wall of the 2D map (thesis 7.4:
+"the wall is probably already in the map; we only need to find where on it the sign is")."""
+
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class CameraModel:
+    """Pinhole intrinsics [px] from sensor_msgs/CameraInfo K; distortion as in CameraInfo D (plumb_bob)."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    distortion: Tuple[float, ...] = ()
+
+    def ray(self, u: float, v: float) -> np.ndarray:
+        """Unit direction in the optical frame (x right, y down, z forward) through pixel (u, v)."""
+        if any(abs(d) > 0 for d in self.distortion):
+            import cv2
+            k = np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], np.float64)
+            point = cv2.undistortPoints(np.array([[[u, v]]], np.float64), k, np.array(self.distortion, np.float64))
+            x, y = point[0, 0]
+        else:
+            x, y = (u - self.cx) / self.fx, (v - self.cy) / self.fy
+        direction = np.array([x, y, 1.0])
+        return direction / np.linalg.norm(direction)
+
+
+@dataclass(frozen=True)
+class GridMap:
+    """Occupancy grid as in nav_msgs/OccupancyGrid: data[row, col], -1 unknown, 0..100 occupied percent."""
+
+    data: np.ndarray       # int8 or int16, shape (height, width)
+    resolution: float      # m per cell
+    origin_x: float        # m, map position of cell (0, 0)'s corner
+    origin_y: float
+    origin_yaw: float = 0.0  # rad
+
+    def to_cell(self, x: float, y: float) -> Tuple[int, int]:
+        c, s = math.cos(-self.origin_yaw), math.sin(-self.origin_yaw)
+        dx, dy = x - self.origin_x, y - self.origin_y
+        gx, gy = c * dx - s * dy, s * dx + c * dy
+        return int(math.floor(gx / self.resolution)), int(math.floor(gy / self.resolution))
+
+    def to_world(self, col: float, row: float) -> Tuple[float, float]:
+        gx, gy = (col + 0.5) * self.resolution, (row + 0.5) * self.resolution
+        c, s = math.cos(self.origin_yaw), math.sin(self.origin_yaw)
+        return self.origin_x + c * gx - s * gy, self.origin_y + s * gx + c * gy
+
+    def value(self, col: int, row: int) -> Optional[int]:
+        if 0 <= row < self.data.shape[0] and 0 <= col < self.data.shape[1]:
+            return int(self.data[row, col])
+        return None
+
+
+@dataclass(frozen=True)
+class GeometryConfig:
+    occupied_threshold: int = 65       # percent; cells at or above are walls (map_server's default 0.65)
+    max_range: float = 5.0             # m along the floor; a zoom camera cannot read a sign farther away
+    step_ratio: float = 0.25           # ray-march step as a share of the cell size (no wall skipped)
+    wall_fit_radius: float = 0.35      # m; occupied cells within it give the wall's direction
+    min_wall_cells: int = 4            # fewer cells: no reliable wall direction
+    min_sign_height: float = 0.5       # m above the floor; outside [min, max] the ray hit the wrong thing
+    max_sign_height: float = 2.5
+    approach_distance: float = 1.0     # m in front of the sign (zoom-camera reading distance)
+    min_approach_distance: float = 0.5  # m; closer would put the robot against the wall
+    robot_radius: float = 0.2          # m; the approach position must be this far from any wall cell
+
+
+@dataclass(frozen=True)
+class SignPlacement:
+    x: float
+    y: float
+    z: float
+    yaw: float           # rad, direction out of the wall (DoorSign.pose x axis)
+    approach_x: float
+    approach_y: float
+    approach_yaw: float  # rad, facing the sign
+    distance: float      # m, camera to sign along the floor
+
+
+def cast_to_wall(grid: GridMap, origin_xy: Tuple[float, float], direction_xy: Tuple[float, float],
+                 config: GeometryConfig) -> Optional[Tuple[float, float, float]]:
+    """Marches along a floor ray; returns (x, y, distance) of the first wall cell's near face, or None."""
+    norm = math.hypot(*direction_xy)
+    if norm < 1e-9:
+        return None
+    dx, dy = direction_xy[0] / norm, direction_xy[1] / norm
+    step = grid.resolution * config.step_ratio
+    t = 0.0
+    while t <= config.max_range:
+        x, y = origin_xy[0] + dx * t, origin_xy[1] + dy * t
+        col, row = grid.to_cell(x, y)
+        value = grid.value(col, row)
+        if value is None:
+            return None
+        if value >= config.occupied_threshold:
+            back = max(0.0, t - step / 2.0)
+            return origin_xy[0] + dx * back, origin_xy[1] + dy * back, back
+        t += step
+    return None
+
+
+def wall_normal(grid: GridMap, x: float, y: float, towards: Tuple[float, float],
+                config: GeometryConfig) -> Optional[float]:
+    """Yaw [rad] of the wall's normal at (x, y), pointing to the side of `towards` (the camera)."""
+    col0, row0 = grid.to_cell(x, y)
+    reach = int(math.ceil(config.wall_fit_radius / grid.resolution))
+    points = []
+    for row in range(row0 - reach, row0 + reach + 1):
+        for col in range(col0 - reach, col0 + reach + 1):
+            value = grid.value(col, row)
+            if value is not None and value >= config.occupied_threshold:
+                wx, wy = grid.to_world(col, row)
+                if math.hypot(wx - x, wy - y) <= config.wall_fit_radius:
+                    points.append((wx, wy))
+    if len(points) < config.min_wall_cells:
+        return None
+    pts = np.array(points)
+    centred = pts - pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(centred, full_matrices=False)
+    along = vt[0]
+    normal = np.array([-along[1], along[0]])
+    if np.dot(normal, np.array(towards) - np.array([x, y])) < 0:
+        normal = -normal
+    return math.atan2(normal[1], normal[0])
+
+
+def _free_around(grid: GridMap, x: float, y: float, radius: float, config: GeometryConfig) -> bool:
+    col0, row0 = grid.to_cell(x, y)
+    reach = int(math.ceil(radius / grid.resolution))
+    for row in range(row0 - reach, row0 + reach + 1):
+        for col in range(col0 - reach, col0 + reach + 1):
+            value = grid.value(col, row)
+            if value is None:
+                return False
+            wx, wy = grid.to_world(col, row)
+            if value >= config.occupied_threshold and math.hypot(wx - x, wy - y) <= radius:
+                return False
+    return True
+
+
+def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequence[float],
+               config: GeometryConfig) -> Optional[SignPlacement]:
+    """Sign pose and approach pose from the camera position and the sign's ray, both in the map frame."""
+    px, py, pz = camera_position
+    rx, ry, rz = ray_map
+    horizontal = math.hypot(rx, ry)
+    if horizontal < 1e-6:
+        return None
+    hit = cast_to_wall(grid, (px, py), (rx, ry), config)
+    if hit is None:
+        return None
+    x, y, distance = hit
+    z = pz + distance * rz / horizontal
+    if not config.min_sign_height <= z <= config.max_sign_height:
+        return None
+    yaw = wall_normal(grid, x, y, (px, py), config)
+    if yaw is None:
+        return None
+    d = config.approach_distance
+    while d >= config.min_approach_distance:
+        ax, ay = x + d * math.cos(yaw), y + d * math.sin(yaw)
+        if _free_around(grid, ax, ay, config.robot_radius, config):
+            return SignPlacement(x, y, z, yaw, ax, ay, _wrap(yaw + math.pi), distance)
+        d -= grid.resolution
+    return None
+
+
+def _wrap(angle: float) -> float:
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+def quaternion_to_matrix(x: float, y: float, z: float, w: float) -> np.ndarray:
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    if n < 1e-12:
+        raise ValueError('zero quaternion')
+    x, y, z, w = x / n, y / n, z / n, w / n
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def yaw_to_quaternion(yaw: float) -> Tuple[float, float, float, float]:
+    return 0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0)

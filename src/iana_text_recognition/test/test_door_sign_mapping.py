@@ -1,0 +1,169 @@
+"""Door-sign placement on the map, fusion of repeated sightings, labels and their storage (no ROS)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from iana_text_recognition import label_store
+from iana_text_recognition.door_sign_fusion import (KIND_NAME_LINE, KIND_ROOM_NUMBER, DoorSignMap, FusionConfig,
+                                                    Sighting, find_label, group_texts)
+from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall,
+                                                      place_sign, quaternion_to_matrix, wall_normal)
+
+
+def corridor(resolution=0.05):
+    """A 10 m x 4 m room, walls one cell thick at y = 0 and y = 4 m, x = 0 and x = 10 m; origin at (-1, -1)."""
+    size_x, size_y = int(12 / resolution), int(6 / resolution)
+    data = np.full((size_y, size_x), 0, np.int8)
+    grid = GridMap(data, resolution, -1.0, -1.0)
+    for x in np.arange(-1.0, 11.0, resolution / 2):
+        for y in (0.0, 4.0):
+            col, row = grid.to_cell(x, y)
+            data[row, col] = 100
+    for y in np.arange(0.0, 4.0, resolution / 2):
+        for x in (0.0, 10.0):
+            col, row = grid.to_cell(x, y)
+            data[row, col] = 100
+    return grid
+
+
+def test_ray_hits_the_wall_face():
+    grid = corridor()
+    hit = cast_to_wall(grid, (5.0, 2.0), (0.0, 1.0), GeometryConfig())
+    assert hit is not None
+    x, y, distance = hit
+    assert x == pytest.approx(5.0) and 3.9 < y <= 4.01 and distance == pytest.approx(y - 2.0)
+    assert cast_to_wall(grid, (5.0, 2.0), (0.0, 1.0), GeometryConfig(max_range=1.0)) is None
+
+
+def test_wall_normal_points_to_the_camera():
+    grid = corridor()
+    yaw = wall_normal(grid, 5.0, 3.95, (5.0, 2.0), GeometryConfig())
+    assert yaw == pytest.approx(-math.pi / 2, abs=0.05)
+    yaw = wall_normal(grid, 5.0, 0.05, (5.0, 2.0), GeometryConfig())
+    assert yaw == pytest.approx(math.pi / 2, abs=0.05)
+
+
+def test_place_sign_from_an_oblique_upward_ray():
+    grid = corridor()
+    # Camera at (3, 2, 0.55) looking at a sign at (4, 4, 1.5): the ray rises 0.95 m over ~2.24 m of floor.
+    target = np.array([4.0, 4.0, 1.5])
+    camera = np.array([3.0, 2.0, 0.55])
+    ray = (target - camera) / np.linalg.norm(target - camera)
+    placement = place_sign(grid, camera, ray, GeometryConfig())
+    assert placement is not None
+    assert math.hypot(placement.x - 4.0, placement.y - 4.0) < 0.1
+    assert placement.z == pytest.approx(1.5, abs=0.08)
+    assert placement.yaw == pytest.approx(-math.pi / 2, abs=0.05)
+    # Approach pose: 1 m in front of the wall, facing it.
+    assert placement.approach_y == pytest.approx(placement.y - 1.0, abs=0.06)
+    assert placement.approach_yaw == pytest.approx(math.pi / 2, abs=0.05)
+
+
+def test_place_sign_rejects_floor_and_ceiling_hits_and_open_space():
+    grid = corridor()
+    camera = np.array([5.0, 2.0, 0.55])
+    assert place_sign(grid, camera, np.array([0.0, 0.2, -0.98]), GeometryConfig()) is None  # into the floor
+    assert place_sign(grid, camera, np.array([0.0, 0.5, 0.866]), GeometryConfig()) is None  # 4 m up the wall
+    assert place_sign(grid, camera, np.array([0.0, 0.0, 1.0]), GeometryConfig()) is None  # straight up
+
+
+def test_camera_model_ray_and_quaternion():
+    camera = CameraModel(fx=1000.0, fy=1000.0, cx=640.0, cy=480.0)
+    assert camera.ray(640.0, 480.0) == pytest.approx([0.0, 0.0, 1.0])
+    ray = camera.ray(1640.0, 480.0)
+    assert math.atan2(ray[0], ray[2]) == pytest.approx(math.pi / 4)
+    distorted = CameraModel(1000.0, 1000.0, 640.0, 480.0, (0.1, 0.0, 0.0, 0.0, 0.0))
+    assert distorted.ray(640.0, 480.0) == pytest.approx([0.0, 0.0, 1.0])
+    assert abs(distorted.ray(1640.0, 480.0)[0]) < abs(ray[0])  # barrel-corrected
+    assert quaternion_to_matrix(0, 0, math.sin(math.pi / 4), math.cos(math.pi / 4)) @ np.array([1, 0, 0]) == \
+        pytest.approx([0, 1, 0])
+    with pytest.raises(ValueError):
+        quaternion_to_matrix(0, 0, 0, 0)
+
+
+def sighting(x, y, room='5.2C', lines=('Hochschule für Technik FHNW',), confidence=0.9, yaw=-math.pi / 2):
+    return Sighting(room, tuple(lines), x, y, 1.5, yaw, x, y - 1.0, math.pi / 2, confidence)
+
+
+def test_fusion_merges_nearby_sightings_and_votes_texts():
+    signs = DoorSignMap(FusionConfig())
+    signs.add(sighting(4.00, 3.95))
+    signs.add(sighting(4.10, 3.97, room='5.2G', confidence=0.6))  # a misreading of the same sign
+    signs.add(sighting(3.95, 3.93, lines=('Hochschule für Technik FHNW', 'Institut für 4D-Technologien')))
+    signs.add(sighting(7.00, 3.95, room='5.2D'))                    # the next door
+    assert len(signs.signs) == 2
+    first = signs.signs[0]
+    assert first.sightings == 3 and first.room_number == '5.2C'
+    assert first.x == pytest.approx(4.0, abs=0.06)
+    assert first.yaw == pytest.approx(-math.pi / 2)
+    # The institute line was read once in three sightings: below the 50 % support, not yet a label.
+    assert first.name_lines(0.5) == ['Hochschule für Technik FHNW']
+    labels = signs.labels()
+    assert [(l.kind, l.text) for l in labels] == [(KIND_ROOM_NUMBER, '5.2C'), (KIND_NAME_LINE, 'Hochschule für Technik FHNW')]
+    assert len({l.id for l in labels}) == 2 and all(l.id > 0 for l in labels)
+    # The second door was seen once: not confirmed.
+    assert all(l.text != '5.2D' for l in labels)
+    signs.add(sighting(7.05, 3.95, room='5.2D'))
+    assert any(l.text == '5.2D' for l in signs.labels())
+
+
+def test_label_ids_stay_stable_as_sightings_arrive():
+    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs.add(sighting(4.0, 3.95))
+    before = {(l.text, round(l.x)): l.id for l in signs.labels()}
+    signs.add(sighting(7.0, 3.95, room='5.2D'))
+    signs.add(sighting(4.02, 3.95))
+    after = {(l.text, round(l.x)): l.id for l in signs.labels()}
+    assert len(after) == 4
+    assert all(after[text] == before[text] for text in before)
+
+
+def test_store_round_trip_is_atomic_and_rejects_corrupt_files(tmp_path):
+    path = str(tmp_path / 'maps' / 'door_signs.json')
+    signs = DoorSignMap(FusionConfig())
+    signs.add(sighting(4.0, 3.95))
+    signs.add(sighting(4.0, 3.96, lines=('Hochschule für Technik FHNW', 'Büro Weiß')))
+    label_store.save(signs, path)
+    assert [p.name for p in (tmp_path / 'maps').iterdir()] == ['door_signs.json']  # no temp file left
+    restored = label_store.load(path, FusionConfig())
+    assert restored.labels() == signs.labels()
+    assert 'Büro Weiß' in open(path, encoding='utf-8').read()  # UTF-8, not escaped
+    restored.add(sighting(8.0, 3.95, room='5.2E'))
+    assert restored.signs[-1].id == 2  # ids continue after the stored ones
+    assert label_store.load(str(tmp_path / 'missing.json'), FusionConfig()) is None
+    with open(path, 'w') as stream:
+        stream.write('{"version": 1, "signs": [{"id": 1}')
+    with pytest.raises(ValueError):
+        label_store.load(path, FusionConfig())
+    assert (tmp_path / 'maps' / 'door_signs.json.corrupt').exists()
+    with open(path, 'w') as stream:
+        json.dump({'version': 1, 'signs': [dict(signs.to_dict()['signs'][0], x=float('nan'))]}, stream)
+    with pytest.raises(ValueError):
+        label_store.load(path, FusionConfig())
+
+
+def test_group_texts_assigns_lines_to_the_nearest_room_number():
+    texts = [(KIND_ROOM_NUMBER, '5.2C', (100, 100, 300, 180), 1.0),
+             (KIND_NAME_LINE, 'Institut für 4D-Technologien', (100, 260, 500, 290), 0.8),
+             (KIND_NAME_LINE, 'Hochschule für Technik FHNW', (100, 210, 500, 240), 0.9),
+             (KIND_ROOM_NUMBER, '5.2D', (900, 100, 1100, 180), 1.0),
+             (KIND_NAME_LINE, 'Sekretariat', (900, 210, 1100, 240), 0.7)]
+    groups = group_texts(texts)
+    assert [(g[0], g[1]) for g in groups] == [
+        ('5.2C', ['Hochschule für Technik FHNW', 'Institut für 4D-Technologien']), ('5.2D', ['Sekretariat'])]
+    assert groups[0][2] == (100, 100, 500, 290)
+    only_names = group_texts([(KIND_NAME_LINE, 'Teeküche', (0, 0, 10, 10), 0.5)])
+    assert only_names == [('', ['Teeküche'], (0, 0, 10, 10), 0.5)]
+
+
+def test_find_label_by_room_or_name():
+    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs.add(sighting(4.0, 3.95, lines=('Institut für 4D-Technologien',)))
+    labels = signs.labels()
+    assert find_label(labels, '5.2c').text == '5.2C'
+    assert find_label(labels, '  institut für  4D-Technologien').kind == KIND_NAME_LINE
+    assert find_label(labels, 'Institut fur 4D-Technologien') is not None  # typed without umlaut
+    assert find_label(labels, '5.2H12') is None
