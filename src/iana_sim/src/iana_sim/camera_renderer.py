@@ -77,6 +77,47 @@ class _Virtual:
         return np.ascontiguousarray(np.repeat(colors[:, None, :], self.width, axis=1).astype(np.uint8))
 
 
+_COLUMN_STEP = 4   # columns between full ray casts; those in between test only their neighbours' segment
+
+
+def _cast_columns(origin, dirs, walls, max_range):
+    """cast_rays_segments for adjacent image columns, exploiting that neighbours mostly hit the same wall.
+
+    Every _COLUMN_STEP-th column is cast against all walls. A column between two samples that hit the same
+    segment is intersected with that segment only; where the samples differ, or that intersection fails, the
+    column is cast fully. A sliver narrower than _COLUMN_STEP columns in front of a wall can be missed:
+    acceptable for pictures (the lidar always casts fully).
+    """
+    n = len(dirs)
+    samples = np.unique(np.append(np.arange(0, n, _COLUMN_STEP), n - 1))
+    r_s, seg_s = cast_rays_segments(origin, dirs[samples], walls, max_range)
+    k = np.searchsorted(samples, np.arange(n), side='right') - 1
+    k_next = np.minimum(k + 1, len(samples) - 1)
+    same = seg_s[k] == seg_s[k_next]
+    r = np.full(n, max_range)
+    seg = np.full(n, -1, dtype=np.int64)
+    cand = seg_s[k]
+    single = same & (cand >= 0)
+    full = ~same
+    if single.any():
+        w = walls[cand[single]]
+        d = dirs[single]
+        p = w[:, 0:2] - origin
+        e = w[:, 2:4] - w[:, 0:2]
+        denom = d[:, 0] * e[:, 1] - d[:, 1] * e[:, 0]
+        with np.errstate(divide='ignore', invalid='ignore'):
+            t = (p[:, 0] * e[:, 1] - p[:, 1] * e[:, 0]) / denom
+            u = (p[:, 0] * d[:, 1] - p[:, 1] * d[:, 0]) / denom
+        ok = (t > 0) & (u >= -1e-9) & (u <= 1 + 1e-9) & (t < max_range)
+        idx = np.flatnonzero(single)
+        r[idx[ok]] = t[ok]
+        seg[idx[ok]] = cand[single][ok]
+        full[idx[~ok]] = True
+    if full.any():
+        r[full], seg[full] = cast_rays_segments(origin, dirs[full], walls, max_range)
+    return r, seg
+
+
 class CameraRenderer:
     """Images of one camera. Deterministic for its rng; missing face folders are reported in warnings."""
 
@@ -155,7 +196,7 @@ class CameraRenderer:
             f1 = (walls[:, 2] - x) * cy_ + (walls[:, 3] - y) * sy_
             keep = (f0 > 0) | (f1 > 0)
             walls, index = walls[keep], index[keep]
-        r, seg_local = cast_rays_segments(origin, dirs, walls, max_range)
+        r, seg_local = _cast_columns(origin, dirs, walls, max_range)
         seg = np.where(seg_local >= 0, index[np.maximum(seg_local, 0)] if len(index) else -1, -1)
         colors = np.where((seg >= 0)[:, None], self._wall_colors[np.maximum(seg, 0)] if len(self._wall_colors)
                           else _WALL_PALETTE[0], _WALL_PALETTE[0])
