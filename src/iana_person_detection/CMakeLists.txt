@@ -15,4 +15,5 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml")
   add_rostest(test/integration/person_events.test)
+  add_rostest(test/integration/person_sim.test)
 endif()

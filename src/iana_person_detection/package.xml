@@ -20,6 +20,7 @@
   <!-- dlib-bin, face-recognition-models (PyPI, scripts/requirements.txt) provide dlib and its models. -->
 
   <test_depend>rostest</test_depend>
+  <test_depend>iana_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-pil</test_depend>
 </package>

@@ -65,16 +65,18 @@ def main():
     total_faces = sum(len(p) for _, p in frames)
     print("load average before: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
     print("%d frames 1280x720, %d pasted faces" % (len(frames), total_faces))
-    print("| detector | scale | upsample | detect ms | fps (detect) | recall all / faces >= 100 px | extra boxes | embed ms/face | full pipeline ms/frame |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("Times are wall / CPU of this process (the machine is shared: CPU time is the load-independent figure).")
+    print("| detector | scale | upsample | detect ms wall / CPU | fps (detect, CPU) | recall all / faces >= 100 px | extra boxes | embed ms/face wall / CPU | full pipeline ms/frame wall / CPU | fps (full, CPU) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, scale, upsample in CONFIGS:
         config = DetectorConfig(detector=name, scale_factor=scale, hog_upsample=upsample)
         detector = create_detector(config)
-        t_detect, found, found_big, big, extra = [], 0, 0, 0, 0
+        t_detect, c_detect, found, found_big, big, extra = [], [], 0, 0, 0, 0
         for frame, placed in frames:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             boxes = detect_faces(detector, frame, config)
             t_detect.append(time.perf_counter() - t0)
+            c_detect.append(time.process_time() - c0)
             used = set()
             for x, y, size in placed:
                 cx, cy = x + size / 2, y + size / 2
@@ -89,15 +91,20 @@ def main():
             extra += len(boxes) - len(used)
         pipeline = PersonDetectionPipeline(PipelineConfig(detector=config, ignore_images_older_than=0),
                                            Gallery(), detector=detector, embedder=embedder)
-        t_total, t_embed, n_embedded = [], 0.0, 0
+        t_total, c_total, t_embed, n_embedded = [], [], 0.0, 0
         for k, (frame, _) in enumerate(frames):
+            c0 = time.process_time()
             result = pipeline.process(frame, stamp=float(k))
+            c_total.append(time.process_time() - c0)
             t_total.append(result.timings["total"])
             t_embed += result.timings["embed"]
             n_embedded += len(result.faces)
-        print("| %s | %.1f | %d | %.1f | %.1f | %.1f %% / %.1f %% | %d | %.1f | %.1f |" % (
-            name, scale, upsample, 1000 * np.mean(t_detect), 1 / np.mean(t_detect), 100 * found / total_faces,
-            100 * found_big / max(big, 1), extra, 1000 * t_embed / max(n_embedded, 1), 1000 * np.mean(t_total)))
+        c_embed = (sum(c_total) - sum(c_detect)) / max(n_embedded, 1)
+        print("| %s | %.1f | %d | %.1f / %.1f | %.1f | %.1f %% / %.1f %% | %d | %.1f / %.1f | %.1f / %.1f | %.1f |" % (
+            name, scale, upsample, 1000 * np.mean(t_detect), 1000 * np.mean(c_detect), 1 / np.mean(c_detect),
+            100 * found / total_faces, 100 * found_big / max(big, 1), extra,
+            1000 * t_embed / max(n_embedded, 1), 1000 * c_embed, 1000 * np.mean(t_total), 1000 * np.mean(c_total),
+            1 / np.mean(c_total)))
     # Latency: one person appears; frames processed back to back until the entered event.
     lines = [l.split("\t") for l in open(os.path.join(args.lfw, "gallery.txt")).read().splitlines()
              if l and not l.startswith("#")]
@@ -109,7 +116,7 @@ def main():
         pipeline = PersonDetectionPipeline(config, Gallery(), embedder=embedder)
         latencies = []
         for trial in range(3):
-            start, k = time.perf_counter(), 0
+            start, cpu, k = time.perf_counter(), time.process_time(), 0
             while True:
                 frame = np.full((720, 1280, 3), 120, dtype=np.uint8)
                 frame[200:450, 500 + 10 * k:750 + 10 * k] = photos[k % len(photos)]
@@ -117,10 +124,10 @@ def main():
                 k += 1
                 if result.entered or k > 50:
                     break
-            latencies.append(time.perf_counter() - start)
+            latencies.append((time.perf_counter() - start, time.process_time() - cpu))
             pipeline.expire(100.0 * trial + 50.0)
-        print("latency to entered (%s, scale %.1f, upsample %d, %d frames): %s s" % (
-            name, scale, upsample, config.tracker.min_track_frames, " ".join("%.2f" % v for v in latencies)))
+        print("latency to entered (%s, scale %.1f, upsample %d, %d frames), wall / CPU s: %s" % (
+            name, scale, upsample, config.tracker.min_track_frames, ", ".join("%.2f / %.2f" % v for v in latencies)))
     print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
 
 

@@ -27,7 +27,7 @@ class TrackerConfig:
     overlap_track_distance: float = 0.75  # ... or within this one if its box overlaps the track's last box
     min_track_overlap: float = 0.3        # intersection over union that counts as "same place"
     association_window: int = 10          # a track is compared by the mean of its last N frames
-    leave_timeout_sec: float = 2.0        # decided track unseen this long -> "left"
+    leave_timeout_sec: float = 5.0        # decided track unseen this long -> "left"
     max_track_vectors: int = 30           # embeddings kept per track (sent with UnknownPersonEntered)
     min_confidence_update: float = 0.8    # see face_matching.accepts_update
     feature_update_interval_sec: float = 10.0  # at most one learnt vector per person per interval
