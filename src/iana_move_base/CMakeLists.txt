@@ -21,15 +21,20 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core
   src/costmap/inflation.cpp
   src/costmap/layered_costmap.cpp
-  src/planning/global_planner.cpp
   src/planning/dwa_planner.cpp
+  src/planning/global_planner.cpp
   src/recovery/recovery_sequence.cpp)
 
-install(TARGETS ${PROJECT_NAME}_core
+add_executable(move_base src/ros/costmap_ros.cpp src/ros/move_base_node.cpp src/ros/move_base_ros.cpp)
+target_link_libraries(move_base ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ${PROJECT_NAME}_core move_base
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(_t inflation layered_costmap)
@@ -40,6 +45,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${_t}_test src/planning/${_t}_test.cpp test/gtest_main.cpp)
     target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
   endforeach()
+  find_package(rostest REQUIRED)
+  # Needs iana_sim and iana_start_up at run time (test_depend); the simulator stands in for the robot.
+  add_rostest(test/integration/thesis_navigation.test DEPENDENCIES move_base)
   catkin_add_gtest(recovery_sequence_test src/recovery/recovery_sequence_test.cpp test/gtest_main.cpp)
   target_link_libraries(recovery_sequence_test ${PROJECT_NAME}_core)
 endif()

@@ -31,4 +31,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>actionlib_msgs</test_depend>
+  <test_depend>iana_msgs</test_depend>
+  <test_depend>iana_sim</test_depend>
+  <test_depend>iana_start_up</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
 </package>

@@ -1,0 +1,21 @@
+# DWA local planner (DWAPlannerROS namespace, names as dwa_local_planner). Starting point: turtlebot_navigation.
+DWAPlannerROS:
+  max_vel_x: 0.5               # [m/s] turtlebot's cap; the Kobuki does 0.7, but 0.5 keeps stopping distance short indoors
+  min_vel_x: 0.0               # [m/s] never reverse: the lidar's dead angle is behind the robot
+  max_vel_theta: 2.0           # [rad/s] turtlebot's 5.0 exceeds the Kobuki's 3.14; 2.0 keeps arcs smooth
+  min_in_place_vel_theta: 0.4  # [rad/s] turtlebot min_rot_vel: slower in-place turns stall on the Kobuki
+  acc_lim_x: 1.0               # [m/s^2] turtlebot / Kobuki
+  acc_lim_theta: 2.0           # [rad/s^2] turtlebot
+  sim_time: 1.5                # [s] turtlebot 1.0 is too short to see a wall 0.5 m ahead at full speed in time
+  sim_granularity: 0.025       # [m] collision check spacing: half a cell
+  vx_samples: 6                # turtlebot
+  vth_samples: 20              # turtlebot (vtheta_samples)
+  # Scores in metres: turtlebot's 64/24 are per cell times resolution in dwa_local_planner, i.e. 64 and 24
+  # per metre here would make path following dominate; 32/24 lets the robot cut towards the goal slightly.
+  path_distance_bias: 32.0
+  goal_distance_bias: 24.0
+  occdist_scale: 0.02          # per cost unit: a trajectory through cost 150 pays as much as 0.1 m off the path
+  forward_point_distance: 0.325  # [m] turtlebot: scoring the goal distance ahead of the robot rewards facing the path
+  xy_goal_tolerance: 0.05      # [m] issue target <= 0.10 m (thesis 0.15 plus odometry error measured up to 0.24 m)
+  yaw_goal_tolerance: 0.15     # [rad] turtlebot 0.3 (17 deg) is visibly crooked; 0.15 = 8.6 deg
+  trans_stopped_vel: 0.05      # [m/s] below this the robot counts as stopped before turning to the goal yaw

@@ -1,0 +1,23 @@
+# move_base itself: loop rates, patience, recoveries, safety timeouts.
+robot_base_frame: base_footprint
+controller_frequency: 10.0   # [Hz] turtlebot 5.0; 10 Hz halves the reaction time to a person stepping in front
+planner_frequency: 1.0       # [Hz] re-plan while driving (turtlebot), so new obstacles in the global costmap count
+controller_patience: 3.0     # [s] no valid velocity for this long starts the recoveries (turtlebot)
+planner_patience: 5.0        # [s] no valid plan for this long starts the recoveries (turtlebot)
+oscillation_timeout: 10.0    # [s] less than oscillation_distance of motion in this time counts as stuck (turtlebot)
+oscillation_distance: 0.2    # [m] turtlebot
+# A goal that cannot be reached even in the map without any sensed obstacle (outside, in a wall, in a closed
+# room) is aborted at once with the reason: recoveries only clear sensed obstacles and cannot change that.
+abort_if_unreachable_in_map: true
+recovery_behavior_enabled: true   # conservative reset, rotate, aggressive reset, rotate (move_base order)
+clearing_rotation_allowed: true
+conservative_reset_dist: 3.0      # [m] move_base default: keep sensed obstacles within a 3 m square
+aggressive_reset_dist: 0.8        # [m] 4 x circumscribed radius (move_base's rule with IANA's 0.2 m)
+rotate_recovery:
+  max_vel_theta: 1.0              # [rad/s] rotate_recovery default
+  min_in_place_vel_theta: 0.4     # [rad/s] rotate_recovery default
+  acc_lim_theta: 2.0              # [rad/s^2] as DWA
+scan_timeout: 0.5          # [s] 3.5 scans of the 7 Hz RPLidar missing: the robot is blind, stop
+scan_abort_timeout: 10.0   # [s] the lidar stayed silent: abort the goal
+map_timeout: 30.0          # [s] a goal waits this long for the first map before it is aborted
+tf_timeout: 5.0            # [s] no robot pose from TF for this long aborts the goal
