@@ -62,23 +62,29 @@ class WsClient:
     def send_json(self, obj):
         self.send_text(json.dumps(obj))
 
-    def _read(self, count):
+    def _fill(self, count):
+        # Reads until `count` bytes are buffered; a timeout leaves the buffer intact, so a frame
+        # is never half consumed.
         while len(self._buffer) < count:
             chunk = self.sock.recv(65536)
             if not chunk:
                 raise ConnectionError("closed by server")
             self._buffer += chunk
-        data, self._buffer = self._buffer[:count], self._buffer[count:]
-        return data
 
     def recv_frame(self):
-        b0, b1 = self._read(2)
-        length = b1 & 0x7F
+        self._fill(2)
+        length, offset = self._buffer[1] & 0x7F, 2
         if length == 126:
-            length = struct.unpack("!H", self._read(2))[0]
+            self._fill(4)
+            length, offset = struct.unpack("!H", self._buffer[2:4])[0], 4
         elif length == 127:
-            length = struct.unpack("!Q", self._read(8))[0]
-        return b0 & 0x0F, self._read(length)
+            self._fill(10)
+            length, offset = struct.unpack("!Q", self._buffer[2:10])[0], 10
+        self._fill(offset + length)
+        opcode = self._buffer[0] & 0x0F
+        payload = self._buffer[offset:offset + length]
+        self._buffer = self._buffer[offset + length:]
+        return opcode, payload
 
     def recv_message(self):
         """Returns the next text message as a dict, answering pings; raises ConnectionError on close."""
