@@ -5,7 +5,7 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS nodes/text_recognition
+catkin_install_python(PROGRAMS nodes/text_recognition nodes/door_sign_mapper
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -17,4 +17,5 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml")
   add_rostest(test/integration/text_recognition.test)
+  add_rostest(test/integration/door_sign_mapper.test)
 endif()
