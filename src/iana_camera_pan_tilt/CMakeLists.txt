@@ -27,7 +27,7 @@ else()
   add_custom_target(pan_tilt_firmware)
 endif()
 
-catkin_install_python(PROGRAMS nodes/arduino_controller nodes/face_tracker scripts/benchmark_firmware.py
+catkin_install_python(PROGRAMS nodes/arduino_controller nodes/face_tracker nodes/simulated_head scripts/benchmark_firmware.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -40,4 +40,5 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES pan_tilt_firmware)
   add_rostest(test/integration/firmware_in_the_loop.test DEPENDENCIES pan_tilt_firmware)
   add_rostest(test/integration/tracking_in_the_loop.test DEPENDENCIES pan_tilt_firmware)
+  add_rostest(test/integration/simulated_head.test)
 endif()

@@ -1,16 +1,13 @@
-<!-- The camera head: driver (real Arduino, or its firmware in simavr) plus the face tracker.
-     With the simulator (sim:=true in iana_start_up) the simulator's head replaces the driver
-     unless firmware_sim is set. -->
+<!-- The camera head: one driver for iana/camera/* and joint_states, plus the face tracker. -->
 <launch>
-  <arg name="hardware" default="true" doc="true: start a driver (Arduino or firmware_sim); false: another node (the simulator head) owns the topics"/>
-  <arg name="firmware_sim" default="false" doc="true: the real firmware in simavr instead of the Arduino (hardware in the loop)"/>
+  <arg name="driver" default="arduino"
+       doc="arduino: the real Uno on serial_port; firmware_sim: the real firmware in simavr behind arduino_controller (hardware in the loop); model: simulated_head (firmware dynamics in Python); none: another node, e.g. the simulator's head, owns the topics"/>
   <arg name="serial_port" default="/dev/arduino"/>
   <arg name="tracker" default="true" doc="start the face tracker"/>
-  <group if="$(arg hardware)">
-    <include file="$(find iana_camera_pan_tilt)/launch/arduino_controller.launch" unless="$(arg firmware_sim)">
-      <arg name="serial_port" value="$(arg serial_port)"/>
-    </include>
-    <include file="$(find iana_camera_pan_tilt)/launch/firmware_sim.launch" if="$(arg firmware_sim)"/>
-  </group>
+  <include file="$(find iana_camera_pan_tilt)/launch/arduino_controller.launch" if="$(eval driver == 'arduino')">
+    <arg name="serial_port" value="$(arg serial_port)"/>
+  </include>
+  <include file="$(find iana_camera_pan_tilt)/launch/firmware_sim.launch" if="$(eval driver == 'firmware_sim')"/>
+  <include file="$(find iana_camera_pan_tilt)/launch/simulated_head.launch" if="$(eval driver == 'model')"/>
   <include file="$(find iana_camera_pan_tilt)/launch/face_tracker.launch" if="$(arg tracker)"/>
 </launch>

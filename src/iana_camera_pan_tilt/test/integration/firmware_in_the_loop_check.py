@@ -1,5 +1,9 @@
 #!/usr/bin/env python3
-"""rostest node: moves the simulated head through arduino_controller and reads back its state."""
+"""rostest node: moves the head through its driver and reads back its state.
+
+Used for the firmware in simavr behind arduino_controller and for the software head;
+~driver_node names the node whose limit parameters apply (default arduino_controller).
+"""
 import math
 import threading
 import time
@@ -76,8 +80,9 @@ class FirmwareInTheLoop(unittest.TestCase):
             self.assertAlmostEqual(self.state.pan, 0.1, delta=0.003)
             self.assertAlmostEqual(self.state.tilt, 0.1, delta=0.003)
         self.command(-3.0, 2.0)   # beyond pan_min and tilt_max of config/arduino_controller.yaml
-        lim_pan = rospy.get_param('/arduino_controller/pan_min')
-        lim_tilt = rospy.get_param('/arduino_controller/tilt_max')
+        driver = rospy.get_param('~driver_node', 'arduino_controller')
+        lim_pan = rospy.get_param('/%s/pan_min' % driver)
+        lim_tilt = rospy.get_param('/%s/tilt_max' % driver)
         self.assertTrue(self.wait_for(self.at(lim_pan, lim_tilt), 10.0), 'not clamped: %s' % self.state)
         self.assertTrue(math.isfinite(self.state.pan))
 
