@@ -121,27 +121,34 @@ def test_same_seed_same_image():
     assert np.array_equal(a, b) and not np.array_equal(a, c)
 
 
-def _read_room_number(world, sign_index, distance):
-    """Zoom-camera image from `distance` m in front of a sign, the room panel cropped with the known geometry,
-    binarised (Otsu) and read by Tesseract as one line."""
+def _read_room_number(world, sign_index, distance, angle=0.0):
+    """Zoom-camera image from `distance` m in front of a sign (`angle` rad off its normal, camera turned to
+    it), the room panel cropped with the known geometry, binarised (Otsu) and read by Tesseract as one line."""
     import pytesseract
     sign = world.door_signs[sign_index]
     state = WorldState(world)
     renderer = CameraRenderer(state, default_zoom_camera().spec('zoom_camera'), FACES_ROOT,
                               np.random.default_rng(1))
     nx, ny = math.cos(sign.yaw), math.sin(sign.yaw)
-    # The robot stands `distance` in front of the plate, facing it; the zoom camera is 0.10 m ahead of its centre.
-    rx, ry = sign.x + nx * (distance + 0.10), sign.y + ny * (distance + 0.10)
-    pose = zoom_camera_pose(rx, ry, sign.yaw + math.pi)
+    view = sign.yaw + angle
+    # The zoom camera stands `distance` from the plate, facing it; it is 0.10 m ahead of the robot's centre.
+    cx, cy = sign.x + math.cos(view) * distance, sign.y + math.sin(view) * distance
+    pose = zoom_camera_pose(cx + 0.10 * math.cos(view), cy + 0.10 * math.sin(view), view + math.pi)
     image = renderer.render(*pose, 0.0)
     right = np.array([-ny, nx])
     hw, top = sign.width / 2, sign.height + sign.plate_height / 2
     panel_bottom = top - 0.42 * sign.plate_height
-    corners = [[sign.x + s * right[0] * hw, sign.y + s * right[1] * hw, h] for s in (-1, 1) for h in (top, panel_bottom)]
-    uv = project(renderer.spec.model, world_to_optical(np.array(corners), *pose))
-    (u0, v0), (u1, v1) = np.floor(uv.min(axis=0)).astype(int), np.ceil(uv.max(axis=0)).astype(int)
-    assert 0 <= u0 < u1 <= image.shape[1] and 0 <= v0 < v1 <= image.shape[0], 'sign not in view'
-    grey = cv2.cvtColor(image[v0:v1, u0:u1], cv2.COLOR_BGR2GRAY)
+    corners = np.array([[sign.x - right[0] * hw, sign.y - right[1] * hw, top],
+                        [sign.x + right[0] * hw, sign.y + right[1] * hw, top],
+                        [sign.x + right[0] * hw, sign.y + right[1] * hw, panel_bottom],
+                        [sign.x - right[0] * hw, sign.y - right[1] * hw, panel_bottom]])
+    uv = project(renderer.spec.model, world_to_optical(corners, *pose)).astype(np.float32)
+    assert np.all((uv >= 0) & (uv < [image.shape[1], image.shape[0]])), 'sign not in view'
+    # Rectify the room panel as a door-sign reader would (the panel is 0.30 m x 0.084 m).
+    width, height = 300, int(300 * 0.42 * sign.plate_height / sign.width)
+    target = np.array([[0, 0], [width, 0], [width, height], [0, height]], np.float32)
+    panel = cv2.warpPerspective(image, cv2.getPerspectiveTransform(uv, target), (width, height))
+    grey = cv2.cvtColor(panel, cv2.COLOR_BGR2GRAY)
     _, binary = cv2.threshold(grey, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
     text = pytesseract.image_to_string(binary, lang='deu',
                                        config='--psm 7 -c tessedit_char_whitelist=0123456789.ABCDEFGHIJKLMNOPQRSTUVWXYZ')
@@ -154,6 +161,13 @@ def test_tesseract_reads_room_number_at_1_5_m(room):
     index = [s.room for s in world.door_signs].index(room)
     text, _ = _read_room_number(world, index, 1.5)
     assert text == room
+
+
+def test_room_number_readable_in_perspective():
+    world = load_world('imvs_office')
+    index = [s.room for s in world.door_signs].index('5.2C')
+    text, image = _read_room_number(world, index, 1.5, angle=math.radians(25))
+    assert text == '5.2C'
 
 
 def test_name_lines_are_readable_at_1_5_m():
