@@ -30,6 +30,7 @@ class Tally:
         self.lines = self.line_hits = 0
         self.line_errors = self.line_chars = 0
         self.seconds = []
+        self.cpu_seconds = []
         self.misses = []
 
     def add_room(self, truth, read):
@@ -52,13 +53,22 @@ class Tally:
                 closest = min(read, key=lambda r: levenshtein(truth, r)) if read else ''
                 self.misses.append('line %r -> %r' % (truth, closest))
 
+    def time(self, reader, image):
+        start, cpu = time.perf_counter(), time.process_time()
+        result = reader.read(image)
+        self.seconds.append(time.perf_counter() - start)
+        self.cpu_seconds.append(time.process_time() - cpu)
+        return result
+
     def row(self, name):
         t = np.array(self.seconds) if self.seconds else np.zeros(1)
+        c = np.array(self.cpu_seconds) if self.cpu_seconds else np.zeros(1)
         room = '%5.1f %% (%d/%d)  CER %.3f' % (100.0 * self.room_hits / max(1, self.rooms), self.room_hits, self.rooms,
                                                self.room_errors / max(1, self.room_chars))
         line = ('%5.1f %% (%d/%d)  CER %.3f' % (100.0 * self.line_hits / self.lines, self.line_hits, self.lines,
                                                 self.line_errors / max(1, self.line_chars))) if self.lines else 'n/a'
-        return '| %s | %s | %s | %.2f / %.2f / %.2f |' % (name, room, line, t.mean(), np.median(t), t.max())
+        return '| %s | %s | %s | %.2f / %.2f / %.2f | %.2f / %.2f |' % (name, room, line, t.mean(), np.median(t), t.max(),
+                                                               c.mean(), np.percentile(c, 95))
 
 
 def make_config(args):
@@ -72,9 +82,7 @@ def run_synthetic(reader, args):
     for level in args.levels:
         tally = Tally()
         for sign in generate(args.count, level, args.seed):
-            start = time.perf_counter()
-            result = reader.read(sign.image)
-            tally.seconds.append(time.perf_counter() - start)
+            result = tally.time(reader, sign.image)
             tally.add_room(sign.content.room, result.room_numbers)
             tally.add_lines(sign.content.lines, result.name_lines)
         print(tally.row('synthetic %s (%d)' % (level, args.count)), flush=True)
@@ -94,9 +102,7 @@ def run_real(reader, args):
             if not row['room_number']:
                 continue
             image = cv2.imread(os.path.join(args.real_dir, row['file']))
-            start = time.perf_counter()
-            result = reader.read(image)
-            tally.seconds.append(time.perf_counter() - start)
+            result = tally.time(reader, image)
             tally.add_room(row['room_number'], result.room_numbers)
     print(tally.row('real %s (%d)' % (os.path.basename(os.path.normpath(args.real_dir)), tally.rooms)))
     if args.show_misses:
@@ -113,12 +119,13 @@ def main():
     parser.add_argument('--name-engine', default='rapidocr', choices=('rapidocr', 'tesseract'))
     parser.add_argument('--no-lexicon', dest='lexicon', action='store_false')
     parser.add_argument('--fallback', action='store_true', help="RapidOCR's own detector when nothing is found")
-    parser.add_argument('--real-dir', default='/work/shared/datasets/doorsigns/mit_door_sign_reader')
+    parser.add_argument('--real-dir', default='/work/shared/datasets/doorsigns/mit_door_sign_reader',
+                        help="labels.csv + photos; '' to skip")
     parser.add_argument('--show-misses', type=int, default=0)
     args = parser.parse_args()
     reader = build_reader(make_config(args))
-    print('| set | room numbers exact | name lines exact | s/image mean / median / max |')
-    print('|---|---|---|---|')
+    print('| set | room numbers exact | name lines exact | wall s/image mean / median / max | CPU s/image mean / 95 % |')
+    print('|---|---|---|---|---|')
     if args.count > 0:
         run_synthetic(reader, args)
     if args.real_dir:
