@@ -1,6 +1,6 @@
 """Where the cameras are (URDF iana.urdf poses) and their default models (thesis 3.2.1 for the wide camera)."""
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from iana_sim.camera_model import CameraModel
 from iana_sim.camera_renderer import CameraSpec
