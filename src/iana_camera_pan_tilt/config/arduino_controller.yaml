@@ -18,3 +18,4 @@ pan_direction: 1                # +1: servo angle grows with the joint angle; -1
 tilt_direction: 1               # same for tilt
 initial_pan: 0.0                # rad, pose commanded after connecting (straight ahead; thesis: 90 deg servo)
 initial_tilt: 0.0               # rad (level; thesis: 90 deg servo)
+publish_joint_states: true      # false only when servo_pulse_follower derives joint_states from simulated pulses (firmware_sim.launch)

@@ -37,7 +37,9 @@ class ArduinoControllerNode:
     def __init__(self):
         self._cfg = load_config()
         self._state_pub = rospy.Publisher('iana/camera/pan_tilt', PanTilt, queue_size=10)
-        self._joint_pub = rospy.Publisher('joint_states', JointState, queue_size=10)
+        # Off when servo_pulse_follower derives the joint states from the simulated servo pulses.
+        self._joint_pub = (rospy.Publisher('joint_states', JointState, queue_size=10)
+                           if rospy.get_param('~publish_joint_states', True) else None)
         self._ctrl = ArduinoController(self._cfg, self._publish_state, self._log)
         rospy.Subscriber('iana/camera/set_pan_tilt', PanTilt, self._on_command, queue_size=1)
         self._thread = threading.Thread(target=self._serial_loop, name='pan_tilt_serial', daemon=True)
@@ -62,14 +64,16 @@ class ArduinoControllerNode:
         msg = PanTilt()
         msg.header.stamp = now
         msg.pan, msg.tilt = head.pan, head.tilt
+        if head.watchdog:
+            rospy.logwarn_throttle(5.0, 'pan/tilt firmware watchdog: it heard nothing from this node and holds position')
         self._state_pub.publish(msg)
+        if self._joint_pub is None:
+            return
         js = JointState()
         js.header.stamp = now
         js.name = ['pan_joint', 'tilt_joint']
         js.position = [head.pan, head.tilt]
         self._joint_pub.publish(js)
-        if head.watchdog:
-            rospy.logwarn_throttle(5.0, 'pan/tilt firmware watchdog: it heard nothing from this node and holds position')
 
     def _serial_loop(self):
         while not rospy.is_shutdown():

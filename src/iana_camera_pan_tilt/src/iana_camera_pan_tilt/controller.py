@@ -139,7 +139,7 @@ class ArduinoController:
                 except LinkError:
                     if self._clock() >= deadline:
                         raise LinkError('no answer within init_timeout %.1f s' % self._cfg.init_timeout_sec)
-            link._retries = self._cfg.retries
+            link.retries = self._cfg.retries  # the boot probe above is one try per reply timeout
             link.set_config(self._cfg.firmware_config())
             with self._lock:
                 if self._pending is None:

@@ -26,7 +26,7 @@ class PanTiltLink:
     Args:
         port: pyserial-like object.
         reply_timeout: s to wait for a reply before repeating the request.
-        retries: how often a request is repeated after a timeout or NAK before LinkError.
+        retries: how often a request is repeated after a timeout or NAK before LinkError (settable).
         on_state: called with each protocol.State the firmware reports (solicited or not).
         clock: monotonic time source in s (tests replace it).
     """
@@ -34,7 +34,7 @@ class PanTiltLink:
     def __init__(self, port, reply_timeout=1.0, retries=3, on_state=None, clock=time.monotonic):
         self._port = port
         self._reply_timeout = reply_timeout
-        self._retries = retries
+        self.retries = retries
         self._on_state = on_state
         self._clock = clock
         self._decoder = protocol.Decoder()
@@ -70,7 +70,7 @@ class PanTiltLink:
     def request(self, frame_type, payload=b''):
         """Sends a request and returns the reply Frame (same SEQ). NAKs and timeouts are retried."""
         last_error = 'no reply'
-        for _ in range(self._retries + 1):
+        for _ in range(self.retries + 1):
             seq = self._next_seq()
             self._port.write(protocol.encode(frame_type, seq, payload))
             deadline = self._clock() + self._reply_timeout
@@ -89,7 +89,7 @@ class PanTiltLink:
                         deadline = 0  # repeat at once
                         break
                     return frame
-        raise LinkError('request 0x%02x failed after %d tries (%s)' % (frame_type, self._retries + 1, last_error))
+        raise LinkError('request 0x%02x failed after %d tries (%s)' % (frame_type, self.retries + 1, last_error))
 
     def get_state(self):
         frame = self.request(protocol.GET_STATE)
