@@ -20,7 +20,7 @@ catkin_package(
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS})
 
 # ROS-free core: no catkin include directories on purpose.
-add_library(iana_slam_core
+add_library(iana_slam_core STATIC
   src/slam/range_scan.cpp
   src/slam/likelihood_field.cpp
   src/slam/scan_matcher.cpp
@@ -28,6 +28,7 @@ add_library(iana_slam_core
   src/slam/occupancy_grid.cpp
   src/slam/map_io.cpp
   src/slam/slam_system.cpp
+  src/slam/localizer.cpp
   src/io/carmen_log.cpp
   src/io/relation_metric.cpp)
 target_link_libraries(iana_slam_core ${ZLIB_LIBRARIES})
@@ -42,3 +43,10 @@ install(TARGETS iana_slam_core slam_offline slam_eval
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(_t scan_matcher occupancy_grid map_io pose_graph slam_system localizer carmen_log relation_metric)
+    catkin_add_gtest(${_t}_test test/unit/${_t}_test.cpp)
+    target_link_libraries(${_t}_test iana_slam_core ${ZLIB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  endforeach()
+endif()

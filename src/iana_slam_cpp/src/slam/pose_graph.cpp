@@ -67,13 +67,41 @@ double PoseGraph::EdgeError(const PoseGraphEdge& e) const {
 double PoseGraph::Cost(const OptimizerOptions& o) const {
   double cost = 0.0;
   for (const auto& e : edges_) {
+    if (!e.active) continue;
     const Eigen::Vector3d r = Residual(nodes_[e.from], nodes_[e.to], e.measurement, nullptr, nullptr);
     cost += RobustCost(r.dot(e.information * r), e.robust, o.huber_delta);
   }
   return cost;
 }
 
+int PoseGraph::num_active_edges() const {
+  int n = 0;
+  for (const auto& e : edges_) n += e.active ? 1 : 0;
+  return n;
+}
+
 OptimizerSummary PoseGraph::Optimize(const OptimizerOptions& o) {
+  OptimizerSummary summary = Solve(o);
+  if (o.outlier_chi <= 0.0) return summary;
+  int rejected = 0;
+  for (auto& e : edges_) {
+    if (e.active && e.robust && EdgeError(e) > o.outlier_chi) {
+      e.active = false;
+      ++rejected;
+    }
+  }
+  if (rejected > 0) {
+    const double initial = summary.initial_cost;
+    const int iterations = summary.iterations;
+    summary = Solve(o);
+    summary.initial_cost = initial;
+    summary.iterations += iterations;
+  }
+  summary.rejected_edges = rejected;
+  return summary;
+}
+
+OptimizerSummary PoseGraph::Solve(const OptimizerOptions& o) {
   OptimizerSummary summary;
   const int n = num_nodes();
   summary.initial_cost = summary.final_cost = Cost(o);
@@ -90,6 +118,7 @@ OptimizerSummary PoseGraph::Optimize(const OptimizerOptions& o) {
     triplets.reserve(edges_.size() * 36 + dim);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(dim);
     for (const auto& e : edges_) {
+      if (!e.active) continue;
       Eigen::Matrix3d A, B;
       const Eigen::Vector3d r = Residual(nodes_[e.from], nodes_[e.to], e.measurement, &A, &B);
       double w = 1.0;

@@ -42,7 +42,7 @@ double ScoreNearest(const LikelihoodField& field, const PointCloud2D& points, co
   return sum / (255.0 * points.size());
 }
 
-double ScoreBilinear(const LikelihoodField& field, const PointCloud2D& points, const Pose2& pose) {
+double ScoreInterpolated(const LikelihoodField& field, const PointCloud2D& points, const Pose2& pose) {
   if (points.empty()) return 0.0;
   double sum = 0.0;
   for (const auto& p : points) {
@@ -87,6 +87,7 @@ double RefineCost(const LikelihoodField& field, const PointCloud2D& points, cons
                   const RefineOptions& o, Eigen::Matrix3d* H, Eigen::Vector3d* g) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const double inv_n = 1.0 / points.size();
+  const double c2 = o.cauchy_scale * o.cauchy_scale, inv_c2 = 1.0 / c2;
   double cost = 0.0;
   if (H) H->setZero();
   if (g) g->setZero();
@@ -96,12 +97,17 @@ double RefineCost(const LikelihoodField& field, const PointCloud2D& points, cons
     double gx, gy;
     const double f = field.ValueAndGradient(wx, wy, &gx, &gy);
     const double r = 1.0 - f;
-    cost += r * r * inv_n;
+    // Cauchy-weighted: points far from anything mapped (f near 0, r near 1) lie in the tails of
+    // the kernels, at the edges of what the submap saw (range limit, occlusion shadows); in
+    // plain least squares they dominate and drag the scan towards those edges.
+    const double u = r * r * inv_c2;
+    cost += c2 * std::log1p(u) * inv_n;
     if (H) {
+      const double w = 1.0 / (1.0 + u);
       const double dth = gx * (-s * p.x() - c * p.y()) + gy * (c * p.x() - s * p.y());
       const Eigen::Vector3d J(-gx, -gy, -dth);
-      *H += J * J.transpose() * inv_n;
-      *g += J * r * inv_n;
+      *H += w * J * J.transpose() * inv_n;
+      *g += w * J * r * inv_n;
     }
   }
   const double wt2 = o.translation_weight * o.translation_weight, wr2 = o.rotation_weight * o.rotation_weight;
@@ -120,14 +126,14 @@ double RefineCost(const LikelihoodField& field, const PointCloud2D& points, cons
 
 }  // namespace
 
-double RefinePose(const LikelihoodField& field, const PointCloud2D& points, const Pose2& initial,
+double RefinePose(const LikelihoodField& field, const PointCloud2D& points, const Pose2& initial, const Pose2& prior,
                   const RefineOptions& options, Pose2* refined) {
   *refined = initial;
   if (points.empty() || field.grid().empty()) return 0.0;
   Pose2 pose = initial;
   Eigen::Matrix3d H;
   Eigen::Vector3d g;
-  double cost = RefineCost(field, points, pose, initial, options, &H, &g);
+  double cost = RefineCost(field, points, pose, prior, options, &H, &g);
   double lambda = 1e-4;
   for (int it = 0; it < options.max_iterations; ++it) {
     Eigen::Matrix3d A = H;
@@ -137,7 +143,7 @@ double RefinePose(const LikelihoodField& field, const PointCloud2D& points, cons
     const Pose2 candidate(pose.x + step(0), pose.y + step(1), NormalizeAngle(pose.theta + step(2)));
     Eigen::Matrix3d Hc;
     Eigen::Vector3d gc;
-    const double cost_c = RefineCost(field, points, candidate, initial, options, &Hc, &gc);
+    const double cost_c = RefineCost(field, points, candidate, prior, options, &Hc, &gc);
     if (cost_c < cost) {
       pose = candidate;
       cost = cost_c;
@@ -151,7 +157,7 @@ double RefinePose(const LikelihoodField& field, const PointCloud2D& points, cons
     }
   }
   *refined = pose;
-  return ScoreBilinear(field, points, pose);
+  return ScoreInterpolated(field, points, pose);
 }
 
 BranchAndBoundMatcher::BranchAndBoundMatcher(const LikelihoodField& field, int depth)

@@ -32,7 +32,8 @@ void SlamSystem::Reset() {
 
 Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom, const Pose2& laser_offset) {
   ++stats_.scans;
-  PointCloud2D points = VoxelFilter(ScanToPoints(scan, options_.filter), options_.filter.voxel_size);
+  const PointCloud2D all_points = ScanToPoints(scan, options_.filter);
+  PointCloud2D points = VoxelFilter(all_points, options_.filter.voxel_size);
   Pose2 local;
   if (!have_last_) {
     local = Pose2();
@@ -53,7 +54,7 @@ Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom,
       const Pose2 sensor_guess = local * laser_offset;
       Pose2 coarse, fine;
       CorrelativeSearch(target->field, points, sensor_guess, options_.frontend_window, &coarse);
-      RefinePose(target->field, points, coarse, options_.refine, &fine);
+      RefinePose(target->field, points, coarse, sensor_guess, options_.refine, &fine);
       local = fine * laser_offset.Inverse();
     } else {
       ++stats_.odometry_only_scans;
@@ -69,7 +70,7 @@ Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom,
   last_odom_ = odom;
   last_local_ = local;
   if (make_node) {
-    AddNode(time, local, laser_offset, std::move(points));
+    AddNode(time, local, laser_offset, std::move(points), all_points);
     last_node_time_ = time;
   }
   const int node = static_cast<int>(nodes_.size()) - 1;
@@ -79,7 +80,8 @@ Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom,
   return map_pose;
 }
 
-void SlamSystem::AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points) {
+void SlamSystem::AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points,
+                         const PointCloud2D& all_points) {
   const int id = static_cast<int>(nodes_.size());
   Pose2 global = local;
   if (id > 0) global = GlobalOf(id - 1) * Between(nodes_[id - 1].local, local);
@@ -103,10 +105,10 @@ void SlamSystem::AddNode(double time, const Pose2& local, const Pose2& laser_off
     submaps_.push_back(std::move(s));
     ++stats_.submaps;
   }
-  const PointCloud2D world = TransformPoints(nodes_[id].points, local * laser_offset);
+  const PointCloud2D world = TransformPoints(all_points, local * laser_offset);
   for (auto& s : submaps_) {
     if (s->finished) continue;
-    s->field.AddHits(world);
+    s->field.AddScan(world, options_.field_max_gap);
     s->nodes.push_back(id);
     if (s->anchor != id) {
       PoseGraphEdge e;
@@ -135,6 +137,8 @@ void SlamSystem::SearchLoopClosures(int node_id) {
   const Node& node = nodes_[node_id];
   if (static_cast<int>(node.points.size()) < options_.min_points) return;
   const Pose2 node_global = GlobalOf(node_id);
+  // The search only has to land in the refinement's basin: half the points do.
+  const PointCloud2D search_points = VoxelFilter(node.points, options_.loop_search_voxel_size);
   for (const auto& s : submaps_) {
     if (!s->finished) continue;
     // Submap centre in the map: the mean of its nodes, carried by its anchor.
@@ -155,13 +159,13 @@ void SlamSystem::SearchLoopClosures(int node_id) {
     Pose2 found, refined;
     double score = 0.0;
     ++stats_.loop_searches;
-    if (!s->matcher->Match(node.points, guess, options_.loop_linear_window, options_.loop_angular_window,
+    if (!s->matcher->Match(search_points, guess, options_.loop_linear_window, options_.loop_angular_window,
                            options_.loop_min_score, &found, &score)) {
       continue;
     }
     RefineOptions refine = options_.refine;
     refine.translation_weight = refine.rotation_weight = 0.0;  // the search result is no prior
-    const double refined_score = RefinePose(s->field, node.points, found, refine, &refined);
+    const double refined_score = RefinePose(s->field, node.points, found, found, refine, &refined);
     if (refined_score < options_.loop_min_score) continue;
     PoseGraphEdge e;
     e.from = s->anchor;

@@ -20,10 +20,15 @@ class LikelihoodField {
 
   // Adds hits given in the field's (world) frame [m].
   void AddHits(const PointCloud2D& world_points);
+  // Adds the returns of one scan, in beam order, in the field's frame [m]: neighbouring
+  // returns closer than max_gap [m] are joined by a segment, so a wall is a continuous ridge
+  // rather than a row of bumps (bumps pull matched points towards the old beams and bias
+  // the rotation).
+  void AddScan(const PointCloud2D& world_points_in_beam_order, double max_gap);
   // Adds one hit with a weight in [0, 1] scaling its kernel (used for loaded maps).
   void AddHit(float x, float y, float weight = 1.0f);
 
-  // Bilinear value in [0, 1] at (x, y) [m] and its gradient [1/m].
+  // Bicubic (Catmull-Rom) value, about [0, 1], at (x, y) [m] and its gradient [1/m].
   double Value(double x, double y) const;
   double ValueAndGradient(double x, double y, double* dx, double* dy) const;
 
@@ -33,8 +38,13 @@ class LikelihoodField {
   size_t MemoryBytes() const { return grid_.data().size(); }
 
  private:
+  void AddSegment(const Eigen::Vector2f& a, const Eigen::Vector2f& b);
+  uint8_t KernelValue(double squared_distance) const;
+
   double sigma_;
   int radius_cells_;
+  std::vector<uint8_t> kernel_lut_;  // value by squared distance in steps of lut_step_
+  double lut_step_;
   Grid2D<uint8_t> grid_;
 };
 

@@ -1,6 +1,6 @@
 // Scan-to-map matching on a LikelihoodField: an exhaustive correlative search over a small
 // window (front end), a branch-and-bound correlative search over a large window (loop
-// closure, relocalisation), and a Gauss-Newton refinement on the bilinear field.
+// closure, relocalisation), and a Gauss-Newton refinement on the bicubic field.
 // Poses are of the sensor in the field's frame; points are in the sensor frame [m].
 #pragma once
 
@@ -13,8 +13,8 @@ namespace slam {
 
 // Mean field value [0, 1] of the points placed at `pose`, nearest-cell lookup.
 double ScoreNearest(const LikelihoodField& field, const PointCloud2D& points, const Pose2& pose);
-// Same with bilinear interpolation.
-double ScoreBilinear(const LikelihoodField& field, const PointCloud2D& points, const Pose2& pose);
+// Same with the field's bicubic interpolation.
+double ScoreInterpolated(const LikelihoodField& field, const PointCloud2D& points, const Pose2& pose);
 
 struct CorrelativeWindow {
   double linear = 0.15;       // m, half-width in x and y
@@ -33,10 +33,13 @@ struct RefineOptions {
   // corridors from sliding along their axis.
   double translation_weight = 0.5;
   double rotation_weight = 0.5;
+  double cauchy_scale = 0.15;  // residual 1 - f at which a point's weight halves
 };
 
-// Gauss-Newton on sum((1 - f(T p))^2) / N plus the prior; returns the final bilinear score.
-double RefinePose(const LikelihoodField& field, const PointCloud2D& points, const Pose2& initial,
+// Gauss-Newton from `initial` on sum(cauchy(1 - f(T p))) / N plus the pull towards `prior`;
+// returns the final interpolated score. The prior should be the odometry prediction, not a
+// grid-quantised search result, or the quantisation leaks into the estimate.
+double RefinePose(const LikelihoodField& field, const PointCloud2D& points, const Pose2& initial, const Pose2& prior,
                   const RefineOptions& options, Pose2* refined);
 
 // Branch-and-bound search over a large window using a precomputed max pyramid of the field.

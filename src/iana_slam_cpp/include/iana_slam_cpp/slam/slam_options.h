@@ -16,6 +16,7 @@ struct SlamOptions {
   // Matching grids of the submaps.
   double field_resolution = 0.05;  // m; the 5 cm of Hess et al. 2016
   double field_sigma = 0.05;       // m; about the SICK/RPLidar range noise plus half a cell
+  double field_max_gap = 0.25;     // m; neighbouring returns closer than this form a wall
 
   // A scan becomes a graph node (and is added to the submaps) once the robot moved this far
   // since the last node; all other scans are only tracked.
@@ -33,12 +34,13 @@ struct SlamOptions {
 
   // Loop closure: every loop_node_stride-th node is matched against every finished submap
   // whose centre is within loop_max_distance, with a branch-and-bound search.
-  int loop_node_stride = 3;
+  int loop_node_stride = 4;
   double loop_max_distance = 12.0;     // m
   double loop_linear_window = 3.0;     // m half-width; covers the drift of one Intel-sized loop
   double loop_angular_window = 0.35;   // rad (20 deg) half-width
   double loop_min_score = 0.60;        // mean field value after refinement; lower admits aliasing
   int loop_bnb_depth = 6;              // coarsest block 32 cells = 1.6 m
+  double loop_search_voxel_size = 0.1; // m; thinner cloud for the search, full one for refinement
 
   // Edge uncertainties (1 sigma).
   double odometry_sigma_xy = 0.03;     // m; front-end relative pose between nodes

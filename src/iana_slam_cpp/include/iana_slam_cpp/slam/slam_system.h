@@ -67,7 +67,8 @@ class SlamSystem {
     Pose2 delta;  // robot pose relative to that node
   };
 
-  void AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points);
+  void AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points,
+               const PointCloud2D& all_points);
   void SearchLoopClosures(int node_id);
   Pose2 GlobalOf(int node_id) const { return graph_.node(node_id); }
 
