@@ -4,7 +4,7 @@ import pytest
 from iana_sim.cameras import WIDE, ZOOM, RobotCameras
 from iana_sim.config import camera_configs_from_params, sim_config_from_params
 from iana_sim.simulator import Simulator
-from helpers import box_room
+from sim_worlds import box_room
 
 
 def _cameras(params):

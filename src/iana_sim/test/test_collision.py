@@ -5,7 +5,7 @@ import pytest
 from iana_sim.simulator import (BUMPER_CENTER, BUMPER_LEFT, BUMPER_RIGHT, CLIFF_CLIFF, PRESSED, RELEASED,
                                 WHEEL_DROPPED, SimConfig, Simulator)
 from iana_sim.world_loader import parse_world
-from helpers import box_room
+from sim_worlds import box_room
 
 
 def _drive(sim, v, w, steps):

@@ -4,7 +4,7 @@ import pytest
 
 from iana_sim.command import sanitize_pan_tilt, sanitize_velocity
 from iana_sim.simulator import SimConfig, Simulator
-from helpers import box_room
+from sim_worlds import box_room
 
 
 @pytest.mark.parametrize('v,w', [(math.nan, 0.0), (0.0, math.inf), (-math.inf, math.nan)])

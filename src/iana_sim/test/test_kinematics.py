@@ -4,7 +4,7 @@ import pytest
 
 from iana_sim.kinematics import DiffDrive, KobukiConfig, Pose2D, integrate_arc
 from iana_sim.simulator import SimConfig, Simulator
-from helpers import box_room
+from sim_worlds import box_room
 
 
 def test_integrate_arc_matches_circle():

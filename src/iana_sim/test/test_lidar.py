@@ -7,7 +7,7 @@ from iana_sim.lidar import Lidar, LidarConfig
 from iana_sim.simulator import SimConfig, Simulator
 from iana_sim.world_loader import parse_world
 from iana_sim.world_state import WorldState
-from helpers import box_room
+from sim_worlds import box_room
 
 EXACT = dict(range_noise_fraction=0.0, dropout_probability=0.0)
 

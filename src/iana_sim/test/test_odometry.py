@@ -7,7 +7,7 @@ from iana_sim.kinematics import KobukiConfig
 from iana_sim.odometry import OdometryConfig
 from iana_sim.simulator import SimConfig, Simulator
 from iana_sim.geometry import wrap_angle
-from helpers import box_room
+from sim_worlds import box_room
 
 
 def _spin(seed, odometry, turns=5, rate=math.radians(30)):
