@@ -29,7 +29,10 @@ add_executable(move_base src/ros/costmap_ros.cpp src/ros/move_base_node.cpp src/
 target_link_libraries(move_base ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_core move_base
+add_executable(planner_benchmark src/planning/planner_benchmark.cpp)
+target_link_libraries(planner_benchmark ${PROJECT_NAME}_core)
+
+install(TARGETS ${PROJECT_NAME}_core move_base planner_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -78,10 +78,16 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
     g_.assign(n, 0.0);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
+    closed_.assign(n, 0);
     run_ = 0;
   }
   ++run_;
-  std::vector<uint8_t> closed(n, 0);
+  // Step penalties by cell cost, for normal cells and for the inscribed blob around a start by a wall.
+  double penalty[256], escape_penalty[256];
+  for (int c = 0; c < 256; ++c) {
+    penalty[c] = CellPenalty(static_cast<uint8_t>(c), false);
+    escape_penalty[c] = CellPenalty(static_cast<uint8_t>(c), true);
+  }
   const int start_idx = g.Index(sx, sy), goal_idx = g.Index(gx, gy);
   const double h_scale = config_.use_astar ? config_.neutral_cost : 0.0;
   auto heuristic = [&](int x, int y) {
@@ -90,39 +96,39 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
     return h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
   };
   using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::vector<Entry> heap_storage;
+  heap_storage.reserve(1 << 16);
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open(std::greater<Entry>(),
+                                                                           std::move(heap_storage));
   g_[start_idx] = 0.0;
   parent_[start_idx] = -1;
   stamp_[start_idx] = run_;
   open.emplace(heuristic(sx, sy), start_idx);
   const int neighbours = config_.connectivity == 4 ? 4 : 8;
+  const uint8_t* cost = grid.cost.data();
   bool found = false;
   while (!open.empty()) {
     const int idx = open.top().second;
     open.pop();
-    if (closed[idx]) continue;
-    closed[idx] = 1;
+    if (closed_[idx] == run_) continue;
+    closed_[idx] = run_;
     ++result.expanded;
     if (idx == goal_idx) {
       found = true;
       break;
     }
     const int x = idx % g.width, y = idx / g.width;
-    const bool escaping = idx == start_idx || grid.cost[idx] >= kInscribed;
+    const double* pen = (idx == start_idx || cost[idx] >= kInscribed) ? escape_penalty : penalty;
+    const bool border = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
     for (int k = 0; k < neighbours; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!g.Contains(nx, ny)) continue;
-      const int nidx = g.Index(nx, ny);
-      if (closed[nidx]) continue;
-      const double p = CellPenalty(grid.cost[nidx], escaping);
+      if (border && !g.Contains(nx, ny)) continue;
+      const int nidx = ny * g.width + nx;
+      if (closed_[nidx] == run_) continue;
+      const double p = pen[cost[nidx]];
       if (p < 0.0) continue;
-      if (k >= 4) {
-        // No corner cutting: a diagonal step needs both side cells enterable.
-        if (CellPenalty(grid.cost[g.Index(x + kDx[k], y)], escaping) < 0.0 ||
-            CellPenalty(grid.cost[g.Index(x, y + kDy[k])], escaping) < 0.0) {
-          continue;
-        }
-      }
+      // No corner cutting: a diagonal step needs both side cells enterable.
+      if (k >= 4 && (pen[cost[y * g.width + nx]] < 0.0 || pen[cost[ny * g.width + x]] < 0.0)) continue;
       const double cand = g_[idx] + (k >= 4 ? kSqrt2 : 1.0) * p;
       if (stamp_[nidx] != run_ || cand < g_[nidx]) {
         stamp_[nidx] = run_;
@@ -168,7 +174,7 @@ double GlobalPlanner::LineCost(const CostGrid& grid, int a, int b, bool* ok) con
   const double ax = a % g.width + 0.5, ay = a / g.width + 0.5;
   const double bx = b % g.width + 0.5, by = b / g.width + 0.5;
   const double len = std::hypot(bx - ax, by - ay);
-  const int samples = std::max(1, static_cast<int>(std::ceil(len * 4.0)));
+  const int samples = std::max(1, static_cast<int>(std::ceil(len * 2.0)));  // two per cell crossed
   const bool escaping = grid.cost[a] >= kInscribed;
   double cost = 0.0;
   *ok = true;
@@ -192,18 +198,37 @@ std::vector<int> GlobalPlanner::Smooth(const CostGrid& grid, const std::vector<i
   std::vector<int> out;
   if (cells.empty()) return out;
   out.push_back(cells.front());
+  // Shortcuts span at most kMaxShortcut cells: longer straight stretches just get collinear vertices.
+  constexpr size_t kMaxShortcut = 256;
+  auto shortcut_ok = [&](size_t i, size_t j) {
+    bool ok = false;
+    const double line = LineCost(grid, cells[i], cells[j], &ok);
+    // 1 % slack absorbs the difference between sampling a line and summing whole cells.
+    return ok && line <= 1.01 * (g_[cells[j]] - g_[cells[i]]) + 1e-6;
+  };
   size_t i = 0;
-  while (i + 1 < cells.size()) {
-    size_t best = i + 1;
-    for (size_t j = i + 2; j < cells.size(); ++j) {
-      bool ok = false;
-      const double line = LineCost(grid, cells[i], cells[j], &ok);
-      // 1 % slack absorbs the difference between sampling a line and summing whole cells.
-      if (!ok || line > 1.01 * (g_[cells[j]] - g_[cells[i]]) + 1e-6) break;
-      best = j;
+  const size_t last = cells.size() - 1;
+  while (i < last) {
+    // Galloping search for the farthest acceptable shortcut (step doubling, then bisection): O(log L) line
+    // checks per vertex instead of L. It may stop short of the true farthest point; the path stays valid.
+    size_t good = i + 1, step = 2;
+    size_t bad = std::min(last, i + kMaxShortcut) + 1;
+    while (i + step < bad && i + step <= last) {
+      if (!shortcut_ok(i, i + step)) {
+        bad = i + step;
+        break;
+      }
+      good = i + step;
+      step *= 2;
     }
-    out.push_back(cells[best]);
-    i = best;
+    if (bad == std::min(last, i + kMaxShortcut) + 1 && good < bad - 1 && shortcut_ok(i, bad - 1)) good = bad - 1;
+    while (bad - good > 1) {
+      const size_t mid = (good + bad) / 2;
+      if (shortcut_ok(i, mid)) good = mid;
+      else bad = mid;
+    }
+    out.push_back(cells[good]);
+    i = good;
   }
   return out;
 }

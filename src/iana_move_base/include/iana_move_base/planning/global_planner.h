@@ -52,7 +52,8 @@ class GlobalPlanner {
   GlobalPlannerConfig config_;
   std::vector<double> g_;       // reused between plans
   std::vector<int> parent_;
-  std::vector<unsigned> stamp_;
+  std::vector<unsigned> stamp_;   // g_/parent_ valid for this run
+  std::vector<unsigned> closed_;  // expanded in this run
   unsigned run_ = 0;
 };
 
