@@ -17,6 +17,9 @@ min_track_frames: 5             # frames averaged before a face is called known/
 same_track_distance: 0.6        # Euclidean; a face continues a track when this close to its recent mean
 overlap_track_distance: 0.75    # Euclidean; ... or this close if its box overlaps the track's last box
 min_track_overlap: 0.3          # intersection over union that counts as "the same place as last frame"
+reembed_interval_sec: 0.5       # s; a recognised face that stays in place (IoU >= min_reuse_overlap) is re-embedded
+                                # only this often: an embedding costs 133 ms CPU, detection at the default ~95 ms
+min_reuse_overlap: 0.5          # IoU with a recognised track's last box that lets a face skip the embedding
 leave_timeout_sec: 5.0          # s out of view before "left": the original code's memory (10 checks at 2 Hz); 2 s split
                                 # tracks in the simulator, where a small face is missed for 2-3 frames in a row
 min_confidence_update: 0.8      # confidence = 1 - distance/2; 0.8 = distance 0.4 to the person's mean (benchmark: 85 % of own frames, 0 of 108414 others)

@@ -98,7 +98,7 @@ def main():
             c_total.append(time.process_time() - c0)
             t_total.append(result.timings["total"])
             t_embed += result.timings["embed"]
-            n_embedded += len(result.faces)
+            n_embedded += result.embedded
         c_embed = (sum(c_total) - sum(c_detect)) / max(n_embedded, 1)
         print("| %s | %.1f | %d | %.1f / %.1f | %.1f | %.1f %% / %.1f %% | %d | %.1f / %.1f | %.1f / %.1f | %.1f |" % (
             name, scale, upsample, 1000 * np.mean(t_detect), 1000 * np.mean(c_detect), 1 / np.mean(c_detect),
@@ -128,6 +128,26 @@ def main():
             pipeline.expire(100.0 * trial + 50.0)
         print("latency to entered (%s, scale %.1f, upsample %d, %d frames), wall / CPU s: %s" % (
             name, scale, upsample, config.tracker.min_track_frames, ", ".join("%.2f / %.2f" % v for v in latencies)))
+    # A recognised person standing in view at 10 Hz: cost per frame once the track is decided.
+    from iana_person_detection.face_detection import FaceBox  # noqa: E402
+    for name, scale, upsample in (("hog", 0.5, 1), ("haar", 0.5, 0)):
+        config = PipelineConfig(detector=DetectorConfig(detector=name, scale_factor=scale, hog_upsample=upsample),
+                                ignore_images_older_than=0)
+        enrol = [embedder.embed(p, FaceBox(70, 70, 180, 180, 1.0)) for p in photos]
+        from iana_person_detection.face_matching import KnownPerson  # noqa: E402
+        pipeline = PersonDetectionPipeline(config, Gallery([KnownPerson(1, "Vicente Fox", np.vstack(enrol))]),
+                                           embedder=embedder)
+        frame = np.full((720, 1280, 3), 120, dtype=np.uint8)
+        frame[200:450, 500:750] = photos[0]
+        cpu, embedded = [], 0
+        for k in range(30):
+            c0 = time.process_time()
+            result = pipeline.process(frame, stamp=0.1 * k)
+            if k >= 10:
+                cpu.append(time.process_time() - c0)
+                embedded += result.embedded
+        print("known person standing still (%s, scale %.1f, upsample %d): %.1f ms CPU per frame (%.1f fps), "
+              "%d embeddings in 20 frames" % (name, scale, upsample, 1000 * np.mean(cpu), 1 / np.mean(cpu), embedded))
     print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
 
 

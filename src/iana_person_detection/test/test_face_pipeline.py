@@ -132,3 +132,15 @@ def test_missing_models_and_unknown_detector_raise_clear_errors(tmp_path):
         create_detector(DetectorConfig(detector="haar", haar_cascade="no_such_cascade.xml"))
     with pytest.raises(ValueError):
         create_detector(DetectorConfig(detector="cnn"))
+
+
+def test_recognised_face_standing_still_is_not_embedded_every_frame(embeddings, embedder):
+    gallery = Gallery([KnownPerson(4, "Kofi", embeddings["Kofi_Annan"][:5])])
+    config = PipelineConfig(detector=DetectorConfig(scale_factor=0.5, hog_upsample=0),
+                            tracker=TrackerConfig(reembed_interval_sec=0.5))
+    pipeline = PersonDetectionPipeline(config, gallery, embedder=embedder)
+    frame = frame_with(lfw_images("Kofi_Annan")[5], 400, 100)
+    results = [pipeline.process(frame, stamp=0.1 * k) for k in range(15)]
+    assert [r.embedded for r in results[:5]] == [1] * 5          # pending: every frame counts
+    assert sum(r.embedded for r in results[5:]) == 2              # then once per 0.5 s (t = 0.9, 1.4)
+    assert len({r.track_ids[0] for r in results}) == 1

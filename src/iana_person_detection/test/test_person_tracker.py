@@ -118,3 +118,15 @@ def test_a_more_different_face_in_the_same_place_continues_the_track():
     assert same == first
     [elsewhere], _ = tracker.observe(0.2, [(ALICE + unit(901, 0.68)).astype(np.float32)], [Box(600, 100, 700, 200)])
     assert elsewhere != first
+
+
+def test_decided_face_in_place_skips_embedding_until_the_interval():
+    tracker = PersonTracker(TrackerConfig(reembed_interval_sec=0.5, min_reuse_overlap=0.5), gallery())
+    here, there = Box(100, 100, 200, 200), Box(400, 100, 500, 200)
+    assert tracker.claim_without_embedding(0.0, [here]) == [None]     # nothing decided yet
+    for k in range(5):
+        ids, _ = tracker.observe(0.1 * k, [frame(ALICE, 900 + k)], [here])
+    [track_id] = ids
+    assert tracker.claim_without_embedding(0.5, [Box(105, 100, 205, 200), there]) == [track_id, None]
+    assert tracker.tracks[0].last_seen == 0.5
+    assert tracker.claim_without_embedding(0.95, [here]) == [None]    # 0.55 s since the last embedding

@@ -1,5 +1,6 @@
 """ROS wrapper of PersonStore: the get_all_persons, add_person and update_person_features services."""
 
+import os
 import sqlite3
 
 import rospy
@@ -25,7 +26,7 @@ class PersonDataNode:
     """Opens the store once; every service call is one SQLite transaction."""
 
     def __init__(self):
-        path = rospy.get_param("~database_path", "") or default_database_path()
+        path = os.path.expanduser(rospy.get_param("~database_path", "") or default_database_path())
         max_count = int(rospy.get_param("~person_max_feature_vector_count", 30))
         self.store = None
         self.error = None

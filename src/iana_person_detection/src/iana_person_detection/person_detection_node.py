@@ -47,7 +47,9 @@ def read_config() -> PipelineConfig:
         min_confidence_update=float(p("min_confidence_update", t.min_confidence_update)),
         feature_update_interval_sec=float(p("feature_update_interval_sec", t.feature_update_interval_sec)),
         person_max_feature_vector_count=int(p("person_max_feature_vector_count",
-                                               t.person_max_feature_vector_count)))
+                                               t.person_max_feature_vector_count)),
+        reembed_interval_sec=float(p("reembed_interval_sec", t.reembed_interval_sec)),
+        min_reuse_overlap=float(p("min_reuse_overlap", t.min_reuse_overlap)))
     c = PipelineConfig()
     return PipelineConfig(detector=detector, tracker=tracker,
                           ignore_images_older_than=float(p("ignore_images_older_than", c.ignore_images_older_than)),

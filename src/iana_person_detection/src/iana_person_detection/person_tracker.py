@@ -32,6 +32,8 @@ class TrackerConfig:
     min_confidence_update: float = 0.8    # see face_matching.accepts_update
     feature_update_interval_sec: float = 10.0  # at most one learnt vector per person per interval
     person_max_feature_vector_count: int = 30  # mirrors the store's cap in the local gallery
+    reembed_interval_sec: float = 0.5     # a decided face that stays in place is re-embedded this often
+    min_reuse_overlap: float = 0.5        # IoU with a decided track's last box that skips the embedding
 
 
 @dataclass
@@ -43,6 +45,7 @@ class Track:
     state: str = PENDING
     person: Optional[KnownPerson] = None
     last_box: Optional[Tuple[int, int, int, int]] = None
+    last_embedded: float = float("-inf")
     distance: float = float("inf")
 
     def recent_mean(self, window: int) -> np.ndarray:
@@ -119,6 +122,7 @@ class PersonTracker:
             if boxes[index] is not None:
                 b = boxes[index]
                 track.last_box = (b.x_min, b.y_min, b.x_max, b.y_max)
+            track.last_embedded = stamp
             track.embeddings.append(np.asarray(embedding, dtype=np.float32))
             del track.embeddings[:-self.config.max_track_vectors]
             track_ids.append(track.id)
@@ -129,6 +133,32 @@ class PersonTracker:
             elif track.state == KNOWN:
                 self._maybe_learn(track, embedding, stamp)
         return track_ids, events
+
+    def claim_without_embedding(self, stamp: float, boxes: Sequence) -> List[Optional[int]]:
+        """For each box, the id of a decided track it continues without a new embedding, else None.
+
+        A box qualifies when it overlaps one decided track's last box by min_reuse_overlap and that
+        track was embedded less than reembed_interval_sec ago: a known face standing still is then
+        not re-embedded every frame (133 ms each). Claimed tracks are marked seen at stamp.
+        """
+        claims: List[Optional[int]] = []
+        used = set()
+        for box in boxes:
+            best, best_iou = None, self.config.min_reuse_overlap
+            for track in self._tracks.values():
+                if track.state == PENDING or track.id in used:
+                    continue
+                if stamp - track.last_embedded >= self.config.reembed_interval_sec:
+                    continue
+                overlap = _iou(box, track.last_box)
+                if overlap >= best_iou:
+                    best, best_iou = track, overlap
+            if best is not None:
+                used.add(best.id)
+                best.last_seen = max(best.last_seen, stamp)
+                best.last_box = (box.x_min, box.y_min, box.x_max, box.y_max)
+            claims.append(best.id if best is not None else None)
+        return claims
 
     def expire(self, now: float) -> List[PersonLeft]:
         """Removes tracks unseen for leave_timeout_sec; returns "left" for the decided ones."""

@@ -35,6 +35,7 @@ class FrameResult:
     entered: List[PersonEntered] = field(default_factory=list)
     previews: Dict[int, np.ndarray] = field(default_factory=dict)   # track id -> RGB crop
     timings: Dict[str, float] = field(default_factory=dict)        # stage -> seconds
+    embedded: int = 0                                               # faces embedded in this frame
     skipped: Optional[str] = None
 
 
@@ -61,14 +62,20 @@ class PersonDetectionPipeline:
         boxes = detect_faces(self.detector, rgb, self.config.detector)
         detected = time.perf_counter()
         boxes = [b for b in boxes if min(b.width, b.height) >= self.config.min_face_size]
-        embeddings = [self.embedder.embed(rgb, box) for box in boxes]
+        claims = self.tracker.claim_without_embedding(stamp, boxes)
+        fresh = [k for k, claim in enumerate(claims) if claim is None]
+        embeddings = [self.embedder.embed(rgb, boxes[k]) for k in fresh]
         embedded = time.perf_counter()
-        track_ids, entered = self.tracker.observe(stamp, embeddings, boxes)
+        fresh_ids, entered = self.tracker.observe(stamp, embeddings, [boxes[k] for k in fresh])
         tracked = time.perf_counter()
+        track_ids = list(claims)
+        for k, track_id in zip(fresh, fresh_ids):
+            track_ids[k] = track_id
         result.faces, result.track_ids, result.entered = boxes, track_ids, entered
+        result.embedded = len(fresh)
         for event in entered:
             result.previews[event.track_id] = crop_with_margin(
-                rgb, boxes[event.detection_index], self.config.preview_margin)
+                rgb, boxes[fresh[event.detection_index]], self.config.preview_margin)
         result.timings = {"detect": detected - start, "embed": embedded - detected,
                           "track": tracked - embedded, "total": tracked - start}
         return result

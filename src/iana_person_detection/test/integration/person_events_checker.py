@@ -13,7 +13,7 @@ import rospy
 import rostest
 from iana_msgs.msg import (FaceBoundingBoxes, FaceVector, KnownPersonEntered, KnownPersonLeft,
                            UnknownPersonEntered, UnknownPersonLeft)
-from iana_msgs.srv import AddPerson
+from iana_msgs.srv import AddPerson, GetAllPersons, UpdatePersonFeatures
 from sensor_msgs.msg import Image
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -75,6 +75,14 @@ class PersonEventsTest(unittest.TestCase):
         self.assertFalse(bad.success)
         stored = add(name="Kofi Annan", face_vectors=[FaceVector(vector=v.tolist()) for v in enrol])
         self.assertTrue(stored.success, stored.message)
+        update = rospy.ServiceProxy("update_person_features", UpdatePersonFeatures)
+        unknown_id = update(person_id=stored.person.id + 1000, face_vectors=[FaceVector(vector=enrol[0].tolist())])
+        self.assertFalse(unknown_id.success)
+        self.assertIn("unknown person_id", unknown_id.message)
+        nan = update(person_id=stored.person.id, face_vectors=[FaceVector(vector=[float("nan")] * 128)])
+        self.assertFalse(nan.success)
+        [person] = rospy.ServiceProxy("get_all_persons", GetAllPersons)().persons
+        self.assertEqual((person.name, len(person.face_vectors)), ("Kofi Annan", 5))   # nothing partial
         while self.pub.get_num_connections() == 0 and not rospy.is_shutdown():
             time.sleep(0.1)
         # Bad input first: the detector must log and keep going.
