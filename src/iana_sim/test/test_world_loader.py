@@ -146,3 +146,29 @@ walls:
     col = int((2.0 - true_map.origin[0]) / 0.05)
     assert true_map.data[50, col - 1:col + 1].max() == 100
     assert true_map.data[50, col - 10] == 0
+
+
+def test_stage_bitmap_is_stretched_anisotropically(tmp_path):
+    import cv2
+    img = np.full((50, 100), 255, np.uint8)
+    img[:, 70] = 0              # one dark column at 70 % of the width
+    img[10, :] = 0              # one dark row at 20 % from the top
+    cv2.imwrite(str(tmp_path / 'b.png'), img)
+    # 100 x 50 px stretched to 10 m x 10 m: 0.1 m/px in x, 0.2 m/px in y; centred on the origin.
+    world = parse_world('stage_bitmap: {image: b.png, size: [10.0, 10.0], resolution: 0.05}\n',
+                        str(tmp_path / 'w.yaml'))
+    grid = GridQueries(world.occupancy)
+    assert world.occupancy.occupied.shape == (200, 200)
+    assert grid.occupied_at([[-5.0 + 7.05, 0.0]])[0]          # the column: x = 7.0 .. 7.1 m from the left edge
+    assert not grid.occupied_at([[-5.0 + 6.8, 0.0]])[0]
+    assert grid.occupied_at([[0.0, 5.0 - 2.1]])[0]            # the row: 2.0 .. 2.2 m below the top edge
+    assert not grid.occupied_at([[0.0, 5.0 - 2.5]])[0]
+
+
+@pytest.mark.skipif(not os.path.isdir(FLOORPLANS), reason='shared floorplans not on this machine')
+def test_stage_hospital_section_at_its_world_size(tmp_path):
+    # everything.world: hospital_section.png stretched to 40 m x 18 m.
+    world = parse_world('stage_bitmap: {image: %s/stage_bitmaps/hospital_section.png, size: [40.0, 18.0]}\n'
+                        % FLOORPLANS, str(tmp_path / 'w.yaml'))
+    assert world.occupancy.occupied.shape == (360, 800)
+    assert world.bounds() == pytest.approx((-20.0, -9.0, 20.0, 9.0))

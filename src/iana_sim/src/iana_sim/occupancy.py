@@ -122,3 +122,31 @@ class GridQueries:
         # The surface lies between the last free sample and the first occupied one.
         dist = t[first] - 0.5 * step
         return np.where(any_hit, np.minimum(dist, max_range), max_range)
+
+
+def load_stage_bitmap(path, size, resolution, origin=None):
+    """A Player/Stage floor-plan bitmap as an OccupancyLayer.
+
+    Stage stretches the whole image over the world-file `size [x y]` (often with different x and y scales) and
+    centres it on the model pose; dark pixels are obstacles. The image is resampled to square cells of
+    `resolution`; a cell is occupied if a fifth of it is dark, so one-pixel walls survive downsampling.
+    Args:
+        path: image file; size: (size_x, size_y) [m]; resolution: [m]; origin: lower-left corner [m]
+            (default: centred on 0, 0 as Stage does).
+    Raises:
+        WorldError: unreadable image or non-positive size/resolution.
+    """
+    image = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
+    if image is None:
+        raise WorldError(path, None, 'cannot read Stage bitmap')
+    size_x, size_y = float(size[0]), float(size[1])
+    if not (size_x > 0 and size_y > 0 and resolution > 0):
+        raise WorldError(path, None, 'size and resolution must be > 0')
+    cols, rows = max(1, int(round(size_x / resolution))), max(1, int(round(size_y / resolution)))
+    dark = (image < 128).astype(np.float32)
+    coverage = cv2.resize(dark, (cols, rows), interpolation=cv2.INTER_AREA)
+    occupied = np.ascontiguousarray((coverage > 0.2)[::-1, :])
+    if origin is None:
+        origin = (-0.5 * cols * resolution, -0.5 * rows * resolution)
+    return OccupancyLayer(occupied=occupied, resolution=resolution, origin=(float(origin[0]), float(origin[1])),
+                          source=path)

@@ -7,12 +7,12 @@ import yaml
 
 from iana_sim.errors import WorldError
 from iana_sim.geometry import polyline_to_segments
-from iana_sim.occupancy import load_houseexpo_polygon, load_map_server_yaml
+from iana_sim.occupancy import load_houseexpo_polygon, load_map_server_yaml, load_stage_bitmap
 from iana_sim.world import DoorSign, PersonSpec, Waypoint, World
 
 WORLDS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'worlds')
 _TOP_LEVEL_KEYS = {'name', 'start', 'wall_height', 'walls', 'obstacles', 'occupancy', 'unknown_is_occupied',
-                   'houseexpo', 'door_signs', 'people', 'cliffs'}
+                   'stage_bitmap', 'houseexpo', 'door_signs', 'people', 'cliffs'}
 _CIRCLE_SIDES = 16   # pillars as 16-gons: under 2 % radius error, 16 segments each
 
 
@@ -162,6 +162,10 @@ class _Parser:
         if 'occupancy' in doc:
             occupancy = load_map_server_yaml(self.file(doc, 'occupancy'),
                                              bool(doc.get('unknown_is_occupied', True)))
+        if 'stage_bitmap' in doc:
+            if occupancy is not None:
+                self.fail(self.key_line(doc, 'stage_bitmap'), 'use either occupancy or stage_bitmap, not both')
+            occupancy = self.stage_bitmap(doc['stage_bitmap'], self.key_line(doc, 'stage_bitmap'))
         if 'houseexpo' in doc:
             walls.append(polyline_to_segments(load_houseexpo_polygon(self.file(doc, 'houseexpo')), True))
         signs = [self.door_sign(item, line) for item, line in self.items(doc, 'door_signs')]
@@ -169,7 +173,7 @@ class _Parser:
         cliffs = [self.points(self.require(self.mapping(item, line, 'a cliff'), 'points', 'a cliff'),
                               line, 'cliff', 3) for item, line in self.items(doc, 'cliffs')]
         if not walls and not glass and occupancy is None:
-            self.fail(doc.line, 'a world needs walls, obstacles, occupancy or houseexpo')
+            self.fail(doc.line, 'a world needs walls, obstacles, occupancy, stage_bitmap or houseexpo')
         return World(name=name, walls=_stack(walls), glass=_stack(glass), start=start, wall_height=wall_height,
                      occupancy=occupancy, door_signs=signs, people=people, cliffs=cliffs, source=self.path)
 
@@ -187,6 +191,22 @@ class _Parser:
         if not os.path.exists(path):
             self.fail(self.key_line(doc, key), '%s file %s does not exist' % (key, path))
         return path
+
+    def stage_bitmap(self, item, line):
+        item = self.mapping(item, line, 'stage_bitmap')
+        for key in item:
+            if key not in ('image', 'size', 'resolution', 'origin'):
+                self.fail(self.key_line(item, key), 'unknown stage_bitmap key "%s"' % key)
+        self.require(item, 'image', 'stage_bitmap')
+        path = self.file(item, 'image')
+        size = self.point(self.require(item, 'size', 'stage_bitmap'), self.key_line(item, 'size'), 'size')
+        resolution = self.number(item.get('resolution', 0.05), self.key_line(item, 'resolution'), 'resolution', True)
+        origin = None
+        if 'origin' in item:
+            origin = self.point(item['origin'], self.key_line(item, 'origin'), 'origin')
+        if size[0] <= 0 or size[1] <= 0:
+            self.fail(self.key_line(item, 'size'), 'size must be > 0')
+        return load_stage_bitmap(path, size, resolution, origin)
 
     def wall(self, item, line):
         item = self.mapping(item, line, 'a wall')
