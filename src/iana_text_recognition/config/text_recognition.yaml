@@ -43,7 +43,7 @@ line_join_max_squared_distance_px2: 300.0  # px^2 (17 px = 0.43 line): wrapped r
 room_number_engine: rapidocr         # 'rapidocr' or 'tesseract' (docs/benchmarks: Tesseract misreads 5 as 3)
 name_line_engine: rapidocr           # 'rapidocr' or 'tesseract'; a missing engine is replaced by the other
 language: deu                        # Tesseract language
-tesseract_timeout_sec: 2.0           # s per crop; a hung Tesseract is killed and the crop skipped
+tesseract_timeout_sec: 5.0           # s per crop (~0.2 s normally); a hung Tesseract is killed, the crop skipped
 ocr_threads: 0                       # onnxruntime threads, 0 = one per core
 min_confidence: 0.5                  # 0..1; lower readings are mostly false detections
 min_name_line_chars: 2               # shorter name lines are stray marks

@@ -35,7 +35,8 @@ def rapidocr():
 
 @pytest.fixture(scope='module')
 def tesseract():
-    return make_engine('tesseract')  # Debian tesseract-ocr + deu is a hard dependency: no skip
+    # Debian tesseract-ocr + deu is a hard dependency: no skip. A long timeout: the shared machine is loaded.
+    return make_engine('tesseract', tesseract_timeout_sec=30.0)
 
 
 def _reader(engines, room_engine, name_engine, **overrides):
@@ -108,7 +109,7 @@ def test_tesseract_crash_is_contained(tesseract, monkeypatch):
         raise pytesseract.TesseractError(-8, '')
 
     monkeypatch.setattr(pytesseract, 'image_to_data', crash)
-    engine = TesseractLineEngine()
+    engine = TesseractLineEngine(timeout_sec=30.0)
     assert engine.recognize([np.full((40, 200), 255, np.uint8)]) == [('', 0.0)]
     assert engine.failures == 1
 

@@ -25,7 +25,7 @@ class TesseractLineEngine:
 
     name = 'tesseract'
 
-    def __init__(self, language: str = 'deu', timeout_sec: float = 2.0, extra_config: str = ''):
+    def __init__(self, language: str = 'deu', timeout_sec: float = 5.0, extra_config: str = ''):
         try:
             import pytesseract
         except ImportError as error:
@@ -76,7 +76,9 @@ class RapidOcrEngine:
             from rapidocr.ch_ppocr_rec.typings import TextRecInput
         except ImportError as error:
             raise EngineUnavailable('rapidocr (3.x) is not installed: %s' % error)
-        params = {'Global.log_level': 'warning'}
+        # One crop per inference: a batch is padded to its widest crop, and a sign's lines differ a lot in
+        # width (measured on simulator frames: 0.73 CPU-s per frame unbatched, 0.89 with batches of 6).
+        params = {'Global.log_level': 'warning', 'Rec.rec_batch_num': 1}
         if threads > 0:
             for stage in ('Det', 'Rec', 'Cls'):
                 params['%s.engine_cfg.intra_op_num_threads' % stage] = threads
@@ -121,7 +123,7 @@ def _to_bgr(image: np.ndarray) -> np.ndarray:
     return image
 
 
-def make_engine(name: str, language: str = 'deu', tesseract_timeout_sec: float = 2.0, threads: int = 0):
+def make_engine(name: str, language: str = 'deu', tesseract_timeout_sec: float = 5.0, threads: int = 0):
     """Builds the named engine ('tesseract' or 'rapidocr'); raises EngineUnavailable or ValueError."""
     if name == 'tesseract':
         return TesseractLineEngine(language=language, timeout_sec=tesseract_timeout_sec)

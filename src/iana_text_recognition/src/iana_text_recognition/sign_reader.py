@@ -281,7 +281,7 @@ def _unique_rooms(rooms: List[TextReading]) -> List[TextReading]:
     return sorted(kept, key=lambda r: (r.box.y_min, r.box.x_min))
 
 
-def build_reader(config: ReaderConfig, language: str = 'deu', tesseract_timeout_sec: float = 2.0,
+def build_reader(config: ReaderConfig, language: str = 'deu', tesseract_timeout_sec: float = 5.0,
                  threads: int = 0) -> SignReader:
     """Creates the engines the config names and the reader; raises EngineUnavailable if one is missing."""
     from .ocr_engines import make_engine

@@ -44,7 +44,7 @@ class TextRecognitionNode:
         params = rospy.get_param('~', {})
         self.config = reader_config_from_params(params)
         engines = build_engines(self.config, params.get('language', 'deu'),
-                                float(params.get('tesseract_timeout_sec', 2.0)), int(params.get('ocr_threads', 0)))
+                                float(params.get('tesseract_timeout_sec', 5.0)), int(params.get('ocr_threads', 0)))
         self.reader = SignReader(self.config, engines)
         self.max_rate_hz = float(params.get('max_rate_hz', 1.0))
         self.bridge = CvBridge()
