@@ -6,6 +6,7 @@
   <arg name="seed" default="0"/>
   <arg name="connectivity" default="8"/>
   <arg name="config_dir" default="$(find iana_move_base)/config"/>
+  <arg name="thesis" default="false" doc="true: the thesis' configuration (4-connected A*, inflation 0.25 m / 10, turtlebot radius and tolerances)"/>
   <include file="$(find iana_sim)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -14,7 +15,21 @@
   <include file="$(find iana_start_up)/launch/robot_description.launch"/>
   <node pkg="iana_move_base" type="ground_truth_as_map.py" name="ground_truth_as_map"/>
   <include file="$(find iana_move_base)/launch/move_base.launch">
-    <arg name="connectivity" value="$(arg connectivity)"/>
+    <arg name="connectivity" value="$(arg connectivity)" unless="$(arg thesis)"/>
+    <arg name="connectivity" value="4" if="$(arg thesis)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
+  <group if="$(arg thesis)" ns="move_base">
+    <param name="global_costmap/inflation_layer/inflation_radius" value="0.25"/>
+    <param name="global_costmap/inflation_layer/cost_scaling_factor" value="10.0"/>
+    <param name="local_costmap/inflation_layer/inflation_radius" value="0.25"/>
+    <param name="local_costmap/inflation_layer/cost_scaling_factor" value="10.0"/>
+    <param name="global_costmap/robot_radius" value="0.20"/>
+    <param name="local_costmap/robot_radius" value="0.20"/>
+    <param name="global_costmap/footprint_padding" value="0.01"/>
+    <param name="local_costmap/footprint_padding" value="0.01"/>
+    <param name="GlobalPlanner/smooth_path" value="false"/>
+    <param name="DWAPlannerROS/xy_goal_tolerance" value="0.15"/>
+    <param name="DWAPlannerROS/yaw_goal_tolerance" value="0.3"/>
+  </group>
 </launch>

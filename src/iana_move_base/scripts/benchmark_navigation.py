@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""Navigation benchmark in iana_sim (needs test/integration/sim_navigation.launch running).
+
+Sends random goals one after another (each goal's start is where the previous one ended) and prints per goal
+and in total: success, bumper contacts, final position/yaw error (map frame and simulator ground truth), path
+length travelled / shortest collision-free path on the ground-truth map (robot radius 0.18 m), time to goal.
+A fraction of the goals is unreachable (free space outside the robot's connected region); for those it
+reports whether and how fast they were aborted. A measurement, not a test.
+"""
+import argparse
+import heapq
+import json
+import math
+import random
+import threading
+
+import actionlib
+import cv2
+import numpy as np
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped
+from iana_msgs.msg import BumperEvent
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import OccupancyGrid
+
+ROBOT_RADIUS = 0.18     # [m] Kobuki: the shortest path keeps the robot's centre this far from walls
+GOAL_CLEARANCE = 0.35   # [m] random goals keep this from obstacles: a reachable pose for the whole robot
+
+
+class GroundTruth:
+    def __init__(self, msg):
+        self.res = msg.info.resolution
+        self.ox, self.oy = msg.info.origin.position.x, msg.info.origin.position.y
+        self.h, self.w = msg.info.height, msg.info.width
+        occ = (np.array(msg.data, dtype=np.int16).reshape(self.h, self.w) != 0)
+        self.clearance = cv2.distanceTransform((~occ).astype(np.uint8), cv2.DIST_L2, 5) * self.res
+        self.traversable = self.clearance > ROBOT_RADIUS
+        _, self.labels = cv2.connectedComponents(self.traversable.astype(np.uint8), connectivity=8)
+
+    def cell(self, x, y):
+        return int((y - self.oy) / self.res), int((x - self.ox) / self.res)
+
+    def world(self, r, c):
+        return self.ox + (c + 0.5) * self.res, self.oy + (r + 0.5) * self.res
+
+    def line_free(self, a, b):
+        n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2) + 1
+        for t in np.linspace(0.0, 1.0, n):
+            if not self.traversable[int(round(a[0] + t * (b[0] - a[0]))), int(round(a[1] + t * (b[1] - a[1])))]:
+                return False
+        return True
+
+    def shortest_length(self, start, goal):
+        """8-connected Dijkstra on the traversable cells, then string pulling: about the any-angle optimum [m]."""
+        s, g = self.cell(*start), self.cell(*goal)
+        dist = {s: 0.0}
+        parent = {s: None}
+        heap = [(0.0, s)]
+        steps = [(-1, 0, 1.0), (1, 0, 1.0), (0, -1, 1.0), (0, 1, 1.0),
+                 (-1, -1, math.sqrt(2)), (-1, 1, math.sqrt(2)), (1, -1, math.sqrt(2)), (1, 1, math.sqrt(2))]
+        while heap:
+            d, u = heapq.heappop(heap)
+            if u == g:
+                break
+            if d > dist[u]:
+                continue
+            for dr, dc, l in steps:
+                v = (u[0] + dr, u[1] + dc)
+                if not (0 <= v[0] < self.h and 0 <= v[1] < self.w) or not self.traversable[v]:
+                    continue
+                if dr and dc and not (self.traversable[u[0] + dr, u[1]] and self.traversable[u[0], u[1] + dc]):
+                    continue
+                nd = d + l
+                if nd < dist.get(v, float('inf')):
+                    dist[v] = nd
+                    parent[v] = u
+                    heapq.heappush(heap, (nd, v))
+        if g not in parent:
+            return None
+        path = []
+        u = g
+        while u is not None:
+            path.append(u)
+            u = parent[u]
+        path.reverse()
+        corners = [path[0]]
+        i = 0
+        while i < len(path) - 1:
+            j = len(path) - 1
+            while j > i + 1 and not self.line_free(path[i], path[j]):
+                j = (i + 1 + j) // 2 if j - i > 64 else j - 1
+            corners.append(path[j])
+            i = j
+        length = sum(math.hypot(a[0] - b[0], a[1] - b[1]) for a, b in zip(corners, corners[1:])) * self.res
+        # The robot starts/ends anywhere inside the end cells, not at their centres.
+        return max(length, math.hypot(goal[0] - start[0], goal[1] - start[1]))
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def angle_diff(a, b):
+    return abs(math.atan2(math.sin(a - b), math.cos(a - b)))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--goals', type=int, default=20)
+    ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument('--unreachable-fraction', type=float, default=0.1)
+    ap.add_argument('--min-distance', type=float, default=1.5, help='[m] between consecutive goals')
+    ap.add_argument('--timeout', type=float, default=150.0, help='[s] sim time per goal')
+    ap.add_argument('--label', default='')
+    ap.add_argument('--out', default='')
+    args = ap.parse_args(rospy.myargv()[1:])
+    rospy.init_node('benchmark_navigation')
+    rng = random.Random(args.seed)
+
+    lock = threading.Lock()
+    state = {'pose': None, 'travelled': 0.0, 'bumps': 0}
+
+    def on_pose(msg):
+        with lock:
+            p = msg.pose
+            if state['pose'] is not None:
+                state['travelled'] += math.hypot(p.position.x - state['pose'].position.x,
+                                                 p.position.y - state['pose'].position.y)
+            state['pose'] = p
+
+    def on_bumper(msg):
+        if msg.state == BumperEvent.PRESSED:
+            with lock:
+                state['bumps'] += 1
+
+    rospy.Subscriber('sim/ground_truth/pose', PoseStamped, on_pose)
+    rospy.Subscriber('mobile_base/events/bumper', BumperEvent, on_bumper)
+    truth = GroundTruth(rospy.wait_for_message('sim/ground_truth/map', OccupancyGrid, timeout=60.0))
+    tf = tf2_ros.Buffer()
+    tf2_ros.TransformListener(tf)
+    client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+    if not client.wait_for_server(rospy.Duration(60.0)):
+        raise SystemExit('no move_base action server')
+    while not rospy.is_shutdown() and state['pose'] is None:
+        rospy.sleep(0.1)
+
+    results = []
+    for k in range(args.goals):
+        with lock:
+            start = (state['pose'].position.x, state['pose'].position.y)
+        region = truth.labels[truth.cell(*start)]
+        unreachable = rng.random() < args.unreachable_fraction
+        candidates = np.argwhere((truth.clearance >= GOAL_CLEARANCE) &
+                                 ((truth.labels != region) if unreachable else (truth.labels == region)))
+        if len(candidates) == 0:
+            continue
+        for _ in range(200):
+            r, c = candidates[rng.randrange(len(candidates))]
+            gx, gy = truth.world(r, c)
+            if math.hypot(gx - start[0], gy - start[1]) >= args.min_distance:
+                break
+        gyaw = rng.uniform(-math.pi, math.pi)
+        shortest = None if unreachable else truth.shortest_length(start, (gx, gy))
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = 'map'
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x = gx
+        goal.target_pose.pose.position.y = gy
+        goal.target_pose.pose.orientation.z = math.sin(gyaw / 2)
+        goal.target_pose.pose.orientation.w = math.cos(gyaw / 2)
+        with lock:
+            state['travelled'] = 0.0
+            bumps0 = state['bumps']
+        t0 = rospy.Time.now()
+        client.send_goal(goal)
+        finished = client.wait_for_result(rospy.Duration(args.timeout))
+        if not finished:
+            client.cancel_goal()
+            client.wait_for_result(rospy.Duration(5.0))
+        elapsed = (rospy.Time.now() - t0).to_sec()
+        rospy.sleep(0.3)
+        with lock:
+            p = state['pose']
+            travelled = state['travelled']
+            bumps = state['bumps'] - bumps0
+        res = {'goal': [round(gx, 3), round(gy, 3), round(gyaw, 3)], 'start': [round(start[0], 3), round(start[1], 3)],
+               'unreachable': unreachable, 'state': client.get_state() if finished else -1,
+               'text': client.get_goal_status_text(), 'time': round(elapsed, 2), 'bumps': bumps}
+        if not unreachable:
+            try:
+                t = tf.lookup_transform('map', 'base_footprint', rospy.Time(0), rospy.Duration(1.0)).transform
+                res['error_map'] = round(math.hypot(t.translation.x - gx, t.translation.y - gy), 4)
+                res['yaw_error_map'] = round(angle_diff(yaw_of(t.rotation), gyaw), 4)
+            except tf2_ros.TransformException:
+                pass
+            res['error_true'] = round(math.hypot(p.position.x - gx, p.position.y - gy), 4)
+            res['yaw_error_true'] = round(angle_diff(yaw_of(p.orientation), gyaw), 4)
+            res['travelled'] = round(travelled, 3)
+            res['shortest'] = round(shortest, 3) if shortest else None
+            res['path_ratio'] = round(travelled / shortest, 3) if shortest and res['state'] == GoalStatus.SUCCEEDED else None
+        results.append(res)
+        print(json.dumps(res), flush=True)
+
+    reach = [r for r in results if not r['unreachable']]
+    ok = [r for r in reach if r['state'] == GoalStatus.SUCCEEDED]
+    unr = [r for r in results if r['unreachable']]
+
+    def stat(key, rows):
+        vals = [r[key] for r in rows if r.get(key) is not None]
+        return (round(float(np.mean(vals)), 3), round(float(np.max(vals)), 3)) if vals else (None, None)
+
+    summary = {
+        'label': args.label, 'goals': len(results), 'reachable': len(reach), 'succeeded': len(ok),
+        'success_rate': round(len(ok) / len(reach), 3) if reach else None,
+        'bumper_contacts': sum(r['bumps'] for r in results),
+        'error_map_mean_max': stat('error_map', ok), 'error_true_mean_max': stat('error_true', ok),
+        'yaw_error_map_mean_max': stat('yaw_error_map', ok),
+        'path_ratio_mean_max': stat('path_ratio', ok), 'time_mean_max': stat('time', ok),
+        'unreachable': len(unr), 'unreachable_aborted': sum(1 for r in unr if r['state'] == GoalStatus.ABORTED),
+        'unreachable_abort_time_max': max((r['time'] for r in unr), default=None),
+        'failures': [(r['goal'], r['state'], r['text']) for r in reach if r['state'] != GoalStatus.SUCCEEDED],
+    }
+    print('SUMMARY ' + json.dumps(summary), flush=True)
+    if args.out:
+        with open(args.out, 'w') as f:
+            json.dump({'summary': summary, 'results': results}, f, indent=1)
+
+
+if __name__ == '__main__':
+    main()
