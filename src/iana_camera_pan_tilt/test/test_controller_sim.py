@@ -86,11 +86,16 @@ def test_reconnects_after_the_device_disappears(sim):
     states, logs = [], []
     ctrl = make_controller(sim.link, states, logs)
     assert spin_until(ctrl, lambda: ctrl.connected, 5.0)
+    ctrl.command(0.3, 0.0)
+    assert spin_until(ctrl, lambda: states and abs(states[-1].pan - 0.3) < 0.002, 4.0)
     sim.stop()
     assert spin_until(ctrl, lambda: not ctrl.connected, 5.0)
     assert any(level == 'warn' for level, _ in logs)
-    sim.start()
+    sim.start()   # a fresh firmware, back at home
     assert spin_until(ctrl, lambda: ctrl.connected, 8.0), logs[-3:]
+    n = len(states)
+    # The last goal is restored without a new command.
+    assert spin_until(ctrl, lambda: len(states) > n and abs(states[-1].pan - 0.3) < 0.002, 4.0)
     ctrl.command(-0.2, 0.1)
     assert spin_until(ctrl, lambda: states and abs(states[-1].pan + 0.2) < 0.002, 4.0)
     ctrl.close()

@@ -74,6 +74,7 @@ class ArduinoController:
         self._clock = clock
         self._lock = threading.Lock()
         self._pending = None  # (pan_cdeg, tilt_cdeg) guarded by _lock
+        self._last_goal = None  # last goal the firmware acknowledged; re-sent after a reconnect
         self._port = None
         self._link = None
         self._next_connect = 0.0
@@ -143,8 +144,10 @@ class ArduinoController:
             link.set_config(self._cfg.firmware_config())
             with self._lock:
                 if self._pending is None:
-                    self._pending = (self._cfg.pan.to_servo(self._cfg.pan.clamp(self._cfg.initial_pan)[0]),
-                                     self._cfg.tilt.to_servo(self._cfg.tilt.clamp(self._cfg.initial_tilt)[0]))
+                    # A reset firmware is back at its home pose: restore what was commanded before.
+                    self._pending = self._last_goal or (
+                        self._cfg.pan.to_servo(self._cfg.pan.clamp(self._cfg.initial_pan)[0]),
+                        self._cfg.tilt.to_servo(self._cfg.tilt.clamp(self._cfg.initial_tilt)[0]))
         except VersionMismatch as e:
             self.version_mismatch = e.theirs
             self._disconnect(e, 5 * self._cfg.reconnect_period_sec)
@@ -176,6 +179,7 @@ class ArduinoController:
             if goal is not None:
                 if self._link.set_goal(*goal):
                     self._log('warn', 'firmware clamped goal %s to its limits' % (goal,))
+                self._last_goal = goal
                 self._last_sent = self._clock()
             elif self._clock() - self._last_sent >= self._cfg.keepalive_period_sec:
                 self._link.get_state()
