@@ -41,6 +41,7 @@ lidar:
   range_noise_fraction: 0.005 # 1-sigma noise as a fraction of the range (spec: < 1 % as 2 sigma)
   dropout_probability: 0.005  # fraction of beams without a return (NaN)
   mount_yaw: 3.1416           # rad, laser mounted rotated 180 deg (URDF): beam angle 0 points backwards
+  mount_height: 0.3902        # m above the floor (URDF: 0.0102 + 0.38); lower obstacles pass under the beam
   dead_angle_center: 3.1416   # rad in the base frame: behind the robot, where the mount column stands
   dead_angle_width: 0.698     # rad (40 deg) shadowed by the column; beams there are NaN
 

@@ -198,3 +198,32 @@ def test_sign_from_behind_is_not_drawn():
     images = [CameraRenderer(WorldState(w), default_zoom_camera().spec('zoom_camera'), FACES_ROOT,
                              np.random.default_rng(1)).render(*front, 0.0) for w in (world, bare)]
     assert not np.array_equal(images[0], images[1])
+
+
+@needs_faces
+def test_desk_hides_the_body_but_not_the_face():
+    world = _person_world()
+    world_desk = parse_world("""
+start: [0.0, 0.0, 0.0]
+walls:
+  - points: [[-2, -4], [8, -4], [8, 4], [-2, 4]]
+    closed: true
+obstacles:
+  - {box: [3.4, 0.0, 0.6, 1.6], height: 0.75}
+people:
+  - name: Abdullah Gul
+    faces: %s
+    path:
+      - {x: 4.0, y: 0.0, pause: 100.0, yaw: 3.1416}
+""" % GUL)
+    plain, renderer, pose = _wide_image(world, robot_x=2.0)
+    behind, _, _ = _wide_image(world_desk, robot_x=2.0)
+    assert len(_faces(behind)) == 1
+    # Below the desk top the shirt is gone; above the desk the person is unchanged.
+    model = renderer.spec.model
+    hip = project(model, world_to_optical(np.array([[4.0, 0.0, 0.5]]), *pose))[0].astype(int)
+    chest = project(model, world_to_optical(np.array([[4.0, 0.0, 1.2]]), *pose))[0].astype(int)
+    shirt = np.array(world.people[0].shirt_bgr, float)
+    assert np.abs(plain[hip[1], hip[0]].astype(float) - shirt).max() < 40
+    assert np.abs(behind[hip[1], hip[0]].astype(float) - shirt).max() > 40
+    assert np.abs(behind[chest[1], chest[0]].astype(float) - shirt).max() < 40

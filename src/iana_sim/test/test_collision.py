@@ -134,3 +134,14 @@ people:
     assert collided and sim.pose.x == 5.0
     _drive(sim, -0.3, 0.0, 100)                           # away from the person: free
     assert sim.pose.x < 5.3 - 0.25 - 0.18
+
+
+def test_low_obstacle_still_stops_the_robot():
+    world = box_room(size=6.0, start='[1.0, 3.0, 0.0]', extra="""
+obstacles:
+  - {box: [3.0, 3.0, 0.4, 0.4], height: 0.2}
+""")
+    sim = Simulator(world, SimConfig(), seed=0)
+    events, collided = _drive(sim, 0.5, 0.0, 300)
+    assert collided and (BUMPER_CENTER, PRESSED) in events
+    assert sim.pose.x < 3.0 - 0.2 - 0.18

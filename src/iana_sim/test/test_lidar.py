@@ -146,3 +146,16 @@ def test_grid_world_ranges(tmp_path):
     front = int(np.argmin(np.abs(np.abs(lidar.beam_angles) - math.pi)))
     # Free space ends at x = 3.95 (the last cell is the wall): 1.95 m, to half a sample step.
     assert ranges[front] == pytest.approx(1.95, abs=0.02)
+
+
+def test_obstacles_below_the_beam_are_not_seen():
+    # Laser at 0.39 m: a 0.3 m box passes under the beam, a 0.5 m box is seen.
+    lidar = Lidar(LidarConfig(dead_angle_width=0.0, **EXACT))
+    front = int(np.argmin(np.abs(np.abs(lidar.beam_angles) - math.pi)))
+    for height, expected in ((0.3, 4.0 - 1.0), (0.5, 2.5 - 1.0 - 0.25)):
+        world = box_room(size=4.0, start='[1.0, 2.0, 0.0]', extra="""
+obstacles:
+  - {box: [2.5, 2.0, 0.5, 0.5], height: %f}
+""" % height)
+        ranges = lidar.scan(WorldState(world), 1.0, 2.0, 0.0, np.random.default_rng(0))
+        assert ranges[front] == pytest.approx(expected, abs=1e-5)

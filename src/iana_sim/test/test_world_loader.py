@@ -29,7 +29,9 @@ def test_test_room_settings_differ_only_in_window_and_obstacles():
     obstacles, both = load_world('test_room_obstacles'), load_world('test_room_window_obstacles')
     assert len(plain.glass) == 0 and len(obstacles.glass) == 0
     assert len(window.glass) == 1 and len(both.glass) == 1
-    assert len(obstacles.walls) > len(plain.walls) and len(both.walls) > len(window.walls)
+    assert len(plain.low) == 0 and len(window.low) == 0
+    assert len(obstacles.low) > 0 and np.array_equal(obstacles.low, both.low)
+    assert np.array_equal(plain.walls, obstacles.walls)
 
 
 def _gaps_along(segments, y, x0, x1):
@@ -69,6 +71,8 @@ def test_imvs_office_requirements():
     ('walls:\n  - points: [[0, 0], [1, 0]]\npeople:\n  - name: A\n    faces: x\n', 4, 'lacks "path"'),
     ('start: [0, 0]\nwalls:\n  - points: [[0, 0], [1, 0]]\n', 1, 'start must be'),
     ('name: only\n', 1, 'needs walls'),
+    ('obstacles:\n  - {box: [0, 0, 1, 1], height: -1}\n', 2, 'height must be > 0'),
+    ('obstacles:\n  - {box: [0, 0, 1, 1], colour: red}\n', 2, 'unknown obstacle key'),
 ])
 def test_errors_name_file_line_and_reason(text, line, reason):
     with pytest.raises(WorldError) as info:

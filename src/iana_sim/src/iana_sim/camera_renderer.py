@@ -19,6 +19,7 @@ _FLOOR_BGR = np.array([120, 130, 140], np.float32)
 _CEILING_BGR = np.array([228, 228, 222], np.float32)
 _OUTSIDE_BGR = np.array([235, 215, 190], np.float32)   # bright sky-ish daylight behind the window front
 _WALL_PALETTE = np.array([[200, 215, 225], [190, 205, 215], [210, 210, 205], [185, 200, 210]], np.float32)
+_FURNITURE_PALETTE = np.array([[90, 120, 150], [110, 110, 115], [70, 95, 125]], np.float32)   # wood, metal
 _HAIR_BGR = (40, 45, 60)
 _BODY_WIDTH_M = 0.44
 
@@ -145,6 +146,10 @@ class CameraRenderer:
         self._noise_down = np.clip(-noise, 0, 255).astype(np.uint8)
         self._texture_cache = {}
         self._wall_colors = _WALL_PALETTE[np.arange(len(self.world.walls)) % len(_WALL_PALETTE)]
+        # Low obstacles (desks, boxes): one colour per obstacle (its 4 or 16 segments share it).
+        self._low_colors = _FURNITURE_PALETTE[(np.arange(len(self.world.low)) // 4) % len(_FURNITURE_PALETTE)]
+        self._low_depth = None   # per column of the current frame: depth [m] of the nearest low obstacle
+        self._low_top = None     # and the row of its top edge
 
     def _virtual(self, pitch):
         key = round(pitch / 0.005)
@@ -250,7 +255,46 @@ class CameraRenderer:
                 for u in range(a, b):   # occupancy-grid hits are not planar: column by column
                     img[top_i[u]:bottom_i[u], u] = colors_u8[u]
         zbuf = np.where(hit, depth, np.inf)
+        self._draw_low_obstacles(img, vc, origin, dirs, x, y, z, yaw, zbuf)
         return img, zbuf
+
+    def _draw_low_obstacles(self, img, vc, origin, dirs, x, y, z, yaw, zbuf):
+        """Obstacles lower than the walls, in front of them: one trapezoid per run of columns, like walls."""
+        n = img.shape[1]
+        self._low_depth = np.full(n, np.inf)
+        self._low_top = np.full(n, np.inf)
+        low = self.world.low
+        if not len(low):
+            return
+        r, seg = _cast_columns(origin, dirs, low, self.spec.max_range)
+        depth = r / vc.col_norm
+        seg = np.where((seg >= 0) & (depth < zbuf), seg, -1)
+        if not (seg >= 0).any():
+            return
+        heights = self.world.low_heights[np.maximum(seg, 0)]
+        with np.errstate(divide='ignore'):
+            top = vc.cy - vc.f * (heights - z) / depth
+            bottom = vc.cy + vc.f * z / depth
+        h = img.shape[0]
+        top = np.clip(top, -2.0 * h, 3.0 * h)
+        bottom = np.clip(bottom, -2.0 * h, 3.0 * h)
+        visible = seg >= 0
+        self._low_depth[visible] = depth[visible]
+        self._low_top[visible] = top[visible]
+        shade = 1.0 / (1.0 + 0.02 * r)
+        starts = np.flatnonzero(np.diff(seg, prepend=seg[0] - 1))
+        ends = np.append(starts[1:], n)
+        for a, b in zip(starts, ends):
+            if seg[a] < 0:
+                continue
+            color = tuple(int(c) for c in np.clip(self._low_colors[seg[a]] * shade[(a + b - 1) // 2], 0, 255))
+            pts = np.array([[a, top[a]], [b, top[b - 1]], [b, bottom[b - 1]], [a, bottom[a]]]) * 16.0
+            cv2.fillConvexPoly(img, np.round(pts).astype(np.int32), color, lineType=cv2.LINE_8, shift=4)
+
+    def _hidden_by_low(self, cols, rows, depth):
+        """(len(rows), len(cols)) mask of pixels behind a low obstacle for something at `depth` [m]."""
+        in_front = self._low_depth[cols] < depth
+        return in_front[None, :] & (rows[:, None] + 0.5 >= self._low_top[cols][None, :])
 
     def _project(self, vc, x, y, z, yaw, points):
         """(N, 3) world points to virtual pixel (u, v) and forward depth."""
@@ -321,6 +365,7 @@ class CameraRenderer:
         depth_cols = np.interp(cols + 0.5, np.take(edge_u, order), np.take(edge_d, order))
         visible = zbuf[cols] >= depth_cols - 0.05
         alpha *= visible[None, :]
+        alpha *= ~self._hidden_by_low(cols, np.arange(cv0, cv1), depth_cols.min())
         region = img[cv0:cv1, cu0:cu1].astype(np.float32)
         img[cv0:cv1, cu0:cu1] = (region * (1 - alpha[..., None]) + patch * alpha[..., None]).astype(np.uint8)
 
@@ -350,8 +395,10 @@ class CameraRenderer:
         shoulder = spec.height - FACE_HEIGHT_M - 0.03
         r0, r1 = int(max(row(shoulder), 0)), int(min(row(0.0), h_img))
         if r1 > r0:
-            body = img[r0:r1]
-            body[:, column_mask] = np.array(spec.shirt_bgr, np.uint8)
+            body = img[r0:r1, cols[0]:cols[-1] + 1]
+            paint = column_mask[cols[0]:cols[-1] + 1][None, :] & ~self._hidden_by_low(
+                np.arange(cols[0], cols[-1] + 1), np.arange(r0, r1), depth)
+            body[paint] = np.array(spec.shirt_bgr, np.uint8)
         # Head: the face photo when the person faces the camera, else the back of the head.
         to_cam = math.atan2(y - py, x - px)
         frontal = abs((to_cam - facing + math.pi) % (2 * math.pi) - math.pi) < math.radians(75)
@@ -375,5 +422,5 @@ class CameraRenderer:
             face = np.zeros((cv1 - cv0, cu1 - cu0, 3), np.uint8)
             face[:] = _HAIR_BGR if not frontal else (150, 170, 205)
         region = img[cv0:cv1, cu0:cu1]
-        mask = column_mask[cu0:cu1]
-        region[:, mask] = face[:, mask]
+        paint = column_mask[cu0:cu1][None, :] & ~self._hidden_by_low(np.arange(cu0, cu1), np.arange(cv0, cv1), depth)
+        region[paint] = face[paint]

@@ -24,7 +24,7 @@ def rasterize_world(world, resolution=0.05, margin=1.0):
     def to_px(x, y):
         return int(round((x - xmin) / resolution - 0.5)), int(round((y - ymin) / resolution - 0.5))
 
-    for seg in np.vstack([world.walls, world.glass]):
+    for seg in np.vstack([world.walls, world.glass, world.low]):
         cv2.line(grid, to_px(seg[0], seg[1]), to_px(seg[2], seg[3]), 1, 1)
     layer = world.occupancy
     if layer is not None:

@@ -18,6 +18,8 @@ class LidarConfig:
     mount_x: float = 0.0                  # m, laser origin in base_footprint (URDF: 0, 0)
     mount_y: float = 0.0
     mount_yaw: float = math.pi            # rad, URDF mounts the laser rotated 180 deg: beam 0 points backwards
+    mount_height: float = 0.3902          # m above the floor (URDF: base_link 0.0102 + laser 0.38); lower
+                                          # obstacles pass under the beam
     dead_angle_center: float = math.pi    # rad in the base frame: the mount column stands behind the lidar
     dead_angle_width: float = math.radians(40.0)   # rad, sector shadowed by that column (0 disables it)
 
@@ -47,7 +49,7 @@ class Lidar:
         directions = np.empty((c.num_beams, 2))
         directions[:, 0] = self._base_cos * cos_yaw - self._base_sin * sin_yaw
         directions[:, 1] = self._base_cos * sin_yaw + self._base_sin * cos_yaw
-        walls = world_state.world.walls
+        walls = world_state.lidar_segments(c.mount_height)
         if len(walls):
             # Only segments that come within range can be hit; in a large office that is a small subset.
             near = point_segment_distances(origin, walls)[0] < c.range_max

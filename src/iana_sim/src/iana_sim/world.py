@@ -59,11 +59,14 @@ class World:
     door_signs: List[DoorSign] = field(default_factory=list)
     people: List[PersonSpec] = field(default_factory=list)
     cliffs: List[np.ndarray] = field(default_factory=list)  # polygons (K, 2) where the floor drops away
+    low: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))   # (K, 4) obstacles lower than the walls
+    low_heights: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (K,) their heights [m]
     source: str = ''
 
     def bounds(self):
         """Axis-aligned bounds (xmin, ymin, xmax, ymax) [m] of all geometry."""
-        pts = [self.walls[:, 0:2], self.walls[:, 2:4], self.glass[:, 0:2], self.glass[:, 2:4]]
+        pts = [self.walls[:, 0:2], self.walls[:, 2:4], self.glass[:, 0:2], self.glass[:, 2:4],
+               self.low[:, 0:2], self.low[:, 2:4]]
         pts += list(self.cliffs)
         if self.occupancy is not None:
             grid = self.occupancy

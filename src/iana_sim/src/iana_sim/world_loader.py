@@ -156,8 +156,14 @@ class _Parser:
         for item, line in self.items(doc, 'walls'):
             segs, is_glass = self.wall(item, line)
             (glass if is_glass else walls).append(segs)
+        low, low_heights = [], []
         for item, line in self.items(doc, 'obstacles'):
-            walls.append(self.obstacle(item, line))
+            segments, height = self.obstacle(item, line)
+            if height is None or height >= wall_height:
+                walls.append(segments)
+            else:
+                low.append(segments)
+                low_heights.append(np.full(len(segments), height))
         occupancy = None
         if 'occupancy' in doc:
             occupancy = load_map_server_yaml(self.file(doc, 'occupancy'),
@@ -172,10 +178,11 @@ class _Parser:
         people = [self.person(item, line) for item, line in self.items(doc, 'people')]
         cliffs = [self.points(self.require(self.mapping(item, line, 'a cliff'), 'points', 'a cliff'),
                               line, 'cliff', 3) for item, line in self.items(doc, 'cliffs')]
-        if not walls and not glass and occupancy is None:
+        if not walls and not glass and not low and occupancy is None:
             self.fail(doc.line, 'a world needs walls, obstacles, occupancy, stage_bitmap or houseexpo')
         return World(name=name, walls=_stack(walls), glass=_stack(glass), start=start, wall_height=wall_height,
-                     occupancy=occupancy, door_signs=signs, people=people, cliffs=cliffs, source=self.path)
+                     occupancy=occupancy, door_signs=signs, people=people, cliffs=cliffs, source=self.path,
+                     low=_stack(low), low_heights=np.concatenate(low_heights) if low_heights else np.zeros(0))
 
     def items(self, doc, key):
         if key not in doc:
@@ -220,7 +227,14 @@ class _Parser:
         return polyline_to_segments(pts, bool(item.get('closed', False))), material == 'glass'
 
     def obstacle(self, item, line):
+        """(segments, height or None for full height)."""
         item = self.mapping(item, line, 'an obstacle')
+        for key in item:
+            if key not in ('box', 'circle', 'points', 'height'):
+                self.fail(self.key_line(item, key), 'unknown obstacle key "%s"' % key)
+        height = None
+        if 'height' in item:
+            height = self.number(item['height'], self.key_line(item, 'height'), 'height', True)
         if 'box' in item:
             ln = self.key_line(item, 'box')
             v = self.sequence(item['box'], ln, 'box')
@@ -245,7 +259,7 @@ class _Parser:
             pts = self.points(item['points'], self.key_line(item, 'points'), 'obstacle', 3)
         else:
             self.fail(item.line, 'an obstacle needs box, circle or points')
-        return polyline_to_segments(pts, True)
+        return polyline_to_segments(pts, True), height
 
     def door_sign(self, item, line):
         item = self.mapping(item, line, 'a door sign')

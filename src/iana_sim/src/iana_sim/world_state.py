@@ -15,7 +15,7 @@ _NEAR_REUSE = 0.5   # m: the cache serves queries within this distance of its ce
 class WorldState:
     def __init__(self, world):
         self.world = world
-        self.solid = np.vstack([world.walls, world.glass])   # what the robot cannot pass
+        self.solid = np.vstack([world.walls, world.glass, world.low])   # what the robot cannot pass
         self.grid = GridQueries(world.occupancy) if world.occupancy is not None else None
         self.tracks = [PersonTrack(p) for p in world.people]
         self.time = 0.0
@@ -35,6 +35,15 @@ class WorldState:
                 dist, _ = point_segment_distances(np.array([x, y]), self.solid)
                 self._near = self.solid[dist < _NEAR_RADIUS]
         return self._near
+
+    def lidar_segments(self, beam_height):
+        """Opaque segments a horizontal beam at beam_height [m] hits: walls and obstacles reaching that high."""
+        key = round(beam_height, 4)
+        if getattr(self, '_lidar_key', None) != key:
+            w = self.world
+            self._lidar_key = key
+            self._lidar_segments = np.vstack([w.walls, w.low[w.low_heights >= beam_height]])
+        return self._lidar_segments
 
     def set_time(self, t):
         self.time = t

@@ -45,25 +45,26 @@ walls:
   - points: [[20.0, 8.5], [20.0, 15.0]]
   - points: [[25.0, 8.5], [25.0, 15.0]]
 obstacles:
-  # desks (1.6 m x 0.8 m) at the windows of the south rooms and at the north walls, cabinets beside them
-  - box: [3.50, 1.00, 1.60, 0.80]
-  - box: [5.55, 4.80, 0.50, 1.20]
-  - box: [9.50, 1.00, 1.60, 0.80]
-  - box: [11.55, 4.80, 0.50, 1.20]
-  - box: [15.50, 1.00, 1.60, 0.80]
-  - box: [17.55, 4.80, 0.50, 1.20]
-  - box: [21.50, 1.00, 1.60, 0.80]
-  - box: [23.55, 4.80, 0.50, 1.20]
-  - box: [27.50, 1.00, 1.60, 0.80]
-  - box: [29.55, 4.80, 0.50, 1.20]
-  - box: [3.00, 14.20, 1.60, 0.80]
-  - box: [8.00, 14.20, 1.60, 0.80]
-  - box: [13.00, 14.20, 1.60, 0.80]
-  - box: [18.00, 14.20, 1.60, 0.80]
-  - box: [23.00, 14.20, 1.60, 0.80]
-  - box: [28.00, 14.20, 1.60, 0.80]
-  - box: [13.0, 8.15, 0.8, 0.6]     # printer in the corridor
-  - circle: [7.2, 11.5, 0.3]        # plant in room 5.2H11
+  # desks (1.6 m x 0.8 m, 0.75 m high) at the windows of the south rooms and at the north walls, cabinets
+  # (1.2 m high) beside them; heights matter for the cameras (and for the lidar below 0.39 m)
+  - {box: [3.50, 1.00, 1.60, 0.80], height: 0.75}
+  - {box: [5.55, 4.80, 0.50, 1.20], height: 1.20}
+  - {box: [9.50, 1.00, 1.60, 0.80], height: 0.75}
+  - {box: [11.55, 4.80, 0.50, 1.20], height: 1.20}
+  - {box: [15.50, 1.00, 1.60, 0.80], height: 0.75}
+  - {box: [17.55, 4.80, 0.50, 1.20], height: 1.20}
+  - {box: [21.50, 1.00, 1.60, 0.80], height: 0.75}
+  - {box: [23.55, 4.80, 0.50, 1.20], height: 1.20}
+  - {box: [27.50, 1.00, 1.60, 0.80], height: 0.75}
+  - {box: [29.55, 4.80, 0.50, 1.20], height: 1.20}
+  - {box: [3.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [8.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [13.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [18.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [23.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [28.00, 14.20, 1.60, 0.80], height: 0.75}
+  - {box: [13.0, 8.15, 0.8, 0.6], height: 1.0}     # printer in the corridor
+  - {circle: [7.2, 11.5, 0.3], height: 1.2}        # plant in room 5.2H11
 cliffs:
   - points: [[28.7, 6.05], [29.95, 6.05], [29.95, 8.45], [28.7, 8.45]]   # stairwell going down
 door_signs:

@@ -10,7 +10,7 @@ walls:
   - points: [[0.6, 0.0], [7.4, 0.0]]   # the window front (6.8 m); glass: the lidar sees through it
     material: glass
 obstacles:
-  - box: [2.2, 2.0, 0.6, 0.6]          # cardboard box
-  - box: [6.2, 1.6, 0.5, 1.0]          # cabinet
-  - circle: [1.6, 4.4, 0.25]           # waste bin
-  - points: [[3.0, 4.6], [3.6, 4.9], [3.3, 5.4]]   # chair footprint
+  - {box: [2.2, 2.0, 0.6, 0.6], height: 0.6}    # cardboard box
+  - {box: [6.2, 1.6, 0.5, 1.0], height: 1.0}    # cabinet
+  - {circle: [1.6, 4.4, 0.25], height: 0.45}   # waste bin (above the 0.39 m lidar beam)
+  - {points: [[3.0, 4.6], [3.6, 4.9], [3.3, 5.4]], height: 0.9}   # chair footprint
