@@ -38,15 +38,27 @@ target_link_libraries(slam_offline iana_slam_core)
 add_executable(slam_eval src/tools/slam_eval_main.cpp)
 target_link_libraries(slam_eval iana_slam_core)
 
-install(TARGETS iana_slam_core slam_offline slam_eval
+# The ROS wrapper: the only code that includes ros/ros.h.
+add_executable(slam_node src/ros/slam_node.cpp src/ros/msg_conversion.cpp)
+target_include_directories(slam_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(slam_node iana_slam_core ${catkin_LIBRARIES})
+add_dependencies(slam_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS iana_slam_core slam_offline slam_eval slam_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(_t scan_matcher occupancy_grid map_io pose_graph slam_system localizer carmen_log relation_metric)
     catkin_add_gtest(${_t}_test test/unit/${_t}_test.cpp)
     target_link_libraries(${_t}_test iana_slam_core ${ZLIB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   endforeach()
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/integration/slam_bag.test DEPENDENCIES slam_node)
 endif()
