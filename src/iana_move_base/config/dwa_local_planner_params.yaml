@@ -10,8 +10,9 @@ DWAPlannerROS:
   sim_granularity: 0.025       # [m] collision check spacing: half a cell
   vx_samples: 6                # turtlebot
   vth_samples: 20              # turtlebot (vtheta_samples)
-  # Scores in metres: turtlebot's 64/24 are per cell times resolution in dwa_local_planner, i.e. 64 and 24
-  # per metre here would make path following dominate; 32/24 lets the robot cut towards the goal slightly.
+  # Scores per metre (dwa_local_planner multiplies its biases by the resolution and measures in cells, so
+  # turtlebot's 64 / 24 are per metre too). The path bias is halved to 32: IANA's global plan is already
+  # smoothed and kept off walls, so DWA may round its corners instead of tracking it tightly.
   path_distance_bias: 32.0
   goal_distance_bias: 24.0
   occdist_scale: 0.02          # per cost unit: a trajectory through cost 150 pays as much as 0.1 m off the path
