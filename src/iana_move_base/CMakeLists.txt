@@ -51,6 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Needs iana_sim and iana_start_up at run time (test_depend); the simulator stands in for the robot.
   add_rostest(test/integration/thesis_navigation.test DEPENDENCIES move_base)
+  add_rostest(test/integration/bad_input.test DEPENDENCIES move_base)
   catkin_add_gtest(recovery_sequence_test src/recovery/recovery_sequence_test.cpp test/gtest_main.cpp)
   target_link_libraries(recovery_sequence_test ${PROJECT_NAME}_core)
 endif()
