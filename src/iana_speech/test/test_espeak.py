@@ -86,6 +86,19 @@ def test_cancel_stops_speaking_and_leaves_no_partial_file(engine, tmp_path):
     assert os.listdir(tmp_path) == []
 
 
+def test_configured_voices_exist_and_a_wrong_one_is_reported(engine):
+    assert engine.voice_problem("de") is None and engine.voice_problem("en") is None
+    wrong = EspeakEngine({"xx": "xx"}, 160)
+    assert "does not exist" in wrong.voice_problem("xx")
+
+
+def test_an_unknown_voice_fails_the_utterance_with_espeaks_reason(tmp_path):
+    wrong = EspeakEngine({"xx": "xx"}, 160)
+    result = wrong.to_wav("Hallo", "xx", str(tmp_path / "x.wav"), threading.Event())
+    assert not result.ok and "does not exist" in result.message
+    assert os.listdir(tmp_path) == []
+
+
 def test_a_missing_program_is_an_error_not_a_crash(tmp_path):
     broken = EspeakEngine(VOICES, 160, executable=str(tmp_path / "no-espeak"))
     result = broken.to_wav("Hallo", "de", str(tmp_path / "x.wav"), threading.Event())

@@ -263,7 +263,7 @@ def main():
     rospy.init_node("controller_node")
     try:
         node = ControllerNode()
-    except (KeyError, ValueError) as error:
-        rospy.logfatal("controller_node: bad configuration: %s" % error)
+    except (KeyError, ValueError, TypeError, AttributeError) as error:  # a malformed yaml
+        rospy.logfatal("controller_node: bad configuration: %r" % (error,))
         raise SystemExit(1)
     node.spin()

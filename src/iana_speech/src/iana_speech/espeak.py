@@ -7,6 +7,7 @@ os.system("say " + text)).
 import os
 import subprocess
 import tempfile
+import threading
 import time
 import wave
 from dataclasses import dataclass
@@ -36,6 +37,13 @@ class EspeakEngine:
         if wav_path:
             command += ["-w", wav_path]
         return command
+
+    def voice_problem(self, language):
+        """None if espeak-ng can speak language's voice, else its complaint (checked with -q: no sound)."""
+        code, stderr, _, _ = self._run(self.argv(language) + ["-q"], "a", threading.Event())
+        if code == 0:
+            return None
+        return "voice %r for %r: %s" % (self.voices[language], language, " ".join(stderr.split()) or code)
 
     def to_wav(self, text, language, wav_path, cancel_event):
         """Synthesises into wav_path (written to a temporary name first, so no half file is left)."""

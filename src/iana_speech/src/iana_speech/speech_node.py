@@ -33,6 +33,10 @@ class SpeechNode:
         engine = EspeakEngine(self.voices, rospy.get_param("~rate_wpm", 160),
                               executable=rospy.get_param("~executable", "espeak-ng"),
                               timeout_sec=float(rospy.get_param("~utterance_timeout_sec", 60.0)))
+        for language in sorted(self.voices):
+            problem = engine.voice_problem(language)
+            if problem:  # keep running: the other voices work, and this one fails with a reason
+                rospy.logerr("speech_node: %s" % problem)
         self.speaker = Speaker(engine, rospy.get_param("~mute", False),
                                rospy.get_param("~wav_directory", "") or default_wav_directory(),
                                rospy.get_param("~max_wav_files", 200), log=RosLog)
@@ -106,7 +110,7 @@ def main():
     rospy.init_node("speech_node")
     try:
         SpeechNode()
-    except (KeyError, ValueError) as error:
-        rospy.logfatal("speech_node: bad configuration: %s" % error)
+    except (KeyError, ValueError, TypeError, AttributeError) as error:  # a malformed yaml
+        rospy.logfatal("speech_node: bad configuration: %r" % (error,))
         raise SystemExit(1)
     rospy.spin()
