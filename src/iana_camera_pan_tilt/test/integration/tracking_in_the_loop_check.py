@@ -107,7 +107,9 @@ class TrackingInTheLoop(unittest.TestCase):
                            and abs(self.camera.last_pixel[1] - H / 2) < FX * math.tan(math.radians(3.0)))
         self.assertTrue(self.wait_for(centred, 15.0), 'face not centred: pixel %s, head %s'
                         % (self.camera.last_pixel, self.state))
-        self.assertAlmostEqual(self.state.pan, pan_f, delta=math.radians(3.0))
+        # The firmware's own report (10 Hz) may trail the pulses that moved TF by up to 0.1 s.
+        self.assertTrue(self.wait_for(lambda: abs(self.state.pan - pan_f) < math.radians(3.0), 3.0),
+                        'reported pan %.3f, face at %.3f' % (self.state.pan, pan_f))
 
         # Gone: after hold_position_time (2 s here) the head goes home.
         with self.camera.lock:
