@@ -37,7 +37,8 @@ def random_value(rng, depth=0):
     if choice == 1:
         return rng.uniform(-1e6, 1e6)
     if choice == 2:
-        return "".join(rng.choice(string.printable + "\u202e\u00e9\x00\x7f") for _ in range(rng.randrange(80)))
+        alphabet = string.printable + "\u202e\u00e9\x00\x7f"
+        return "".join(rng.choice(alphabet) for _ in range(rng.randrange(80)))
     if choice == 3:
         return None
     if choice == 4:
@@ -45,8 +46,8 @@ def random_value(rng, depth=0):
     if choice == 5 and depth < 4:
         return [random_value(rng, depth + 1) for _ in range(rng.randrange(5))]
     if choice == 6 and depth < 4:
-        return {random_value(rng, 5) if rng.random() < 0.2 else rng.choice("abvxyz"): random_value(rng, depth + 1)
-                for _ in range(rng.randrange(4))}
+        return {(random_value(rng, 5) if rng.random() < 0.2 else rng.choice("abvxyz")):
+                random_value(rng, depth + 1) for _ in range(rng.randrange(4))}
     if choice == 7:
         return rng.choice([0, -1, 1, 2 ** 31, 2 ** 32, 1e-320, 3600.0001])
     return rng.choice(["go_to", "explore", "ping", "", "5.2C", "map"])

@@ -13,7 +13,6 @@ import threading
 import rospkg
 import rospy
 import tf2_ros
-from geometry_msgs.msg import PoseStamped
 from iana_msgs.msg import (Explore, ExploreRandom, GoTo, GoToLabel, MapLabels, PersonName,
                            TaskList, UnknownPersonEntered, UnknownPersonLeft, Utterance)
 from nav_msgs.msg import OccupancyGrid, Path
@@ -22,7 +21,6 @@ from twisted.internet import reactor
 from twisted.internet.error import ReactorNotRunning
 
 from iana_user_io import images, msg_conversion
-from iana_user_io.grid import Pose2D
 from iana_user_io.hub import HubConfig, UiHub
 from iana_user_io.protocol import Limits
 from iana_user_io.rate_limit import ChangeThrottle
