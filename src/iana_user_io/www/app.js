@@ -203,6 +203,7 @@ function secondsFrom(input) {
 
 function setUp() {
   ui.view = new MapView($("map-canvas"), (goal) => send("go_to", goal));
+  $("fit-map").addEventListener("click", () => ui.view.fit());
 
   $("explore-form").addEventListener("submit", (e) => {
     e.preventDefault();

@@ -5,6 +5,9 @@
 
 const ROBOT_RADIUS_M = 0.177;   // Kobuki base radius, so the robot is drawn to scale
 const DRAG_THRESHOLD_PX = 8;    // below this a press is a click, above it a heading drag
+const ZOOM_OUT_LIMIT = 0.5;     // relative to the fitted scale
+const ZOOM_IN_LIMIT = 64;       // relative to the fitted scale: a few cells fill a phone screen
+const WHEEL_ZOOM_PER_PX = 0.0015;
 
 class MapView {
   constructor(canvas, onGoal) {
@@ -17,6 +20,9 @@ class MapView {
     this.labels = [];
     this.goal = null;     // the goal last sent from this page {x, y, yaw}
     this.press = null;    // pointer press in progress
+    this.pointers = new Map();  // active pointers (id -> canvas point), for two-finger zoom
+    this.pinch = null;    // two-finger zoom/pan in progress
+    this.fitScale = 1;
     this.scale = 1;       // canvas px per image px
     this.offset = {x: 0, y: 0};
     this.dirty = true;
@@ -24,7 +30,14 @@ class MapView {
     canvas.addEventListener("pointerdown", (e) => this.pointerDown(e));
     canvas.addEventListener("pointermove", (e) => this.pointerMove(e));
     canvas.addEventListener("pointerup", (e) => this.pointerUp(e));
-    canvas.addEventListener("pointercancel", () => { this.press = null; this.invalidate(); });
+    canvas.addEventListener("pointercancel", (e) => {
+      this.pointers.delete(e.pointerId);
+      this.press = null; this.pinch = null; this.invalidate();
+    });
+    canvas.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      this.zoomAt(this.eventToCanvas(e), Math.exp(-e.deltaY * WHEEL_ZOOM_PER_PX));
+    }, {passive: false});
     this.resize();
     const loop = () => { if (this.dirty) this.draw(); requestAnimationFrame(loop); };
     requestAnimationFrame(loop);
@@ -44,9 +57,20 @@ class MapView {
   fit() {
     if (!this.map) { this.invalidate(); return; }
     const sx = this.canvas.width / this.map.width, sy = this.canvas.height / this.map.height;
-    this.scale = Math.min(sx, sy);
+    this.scale = this.fitScale = Math.min(sx, sy);
     this.offset = {x: (this.canvas.width - this.map.width * this.scale) / 2,
                    y: (this.canvas.height - this.map.height * this.scale) / 2};
+    this.invalidate();
+  }
+
+  // Scales by `factor` keeping the image point under canvas point `p` in place.
+  zoomAt(p, factor) {
+    if (!this.map) return;
+    const scale = Math.min(this.fitScale * ZOOM_IN_LIMIT,
+                           Math.max(this.fitScale * ZOOM_OUT_LIMIT, this.scale * factor));
+    const ix = (p.x - this.offset.x) / this.scale, iy = (p.y - this.offset.y) / this.scale;
+    this.scale = scale;
+    this.offset = {x: p.x - ix * scale, y: p.y - iy * scale};
     this.invalidate();
   }
 
@@ -89,17 +113,44 @@ class MapView {
     if (!this.map || e.button > 0) return;
     this.canvas.setPointerCapture(e.pointerId);
     const p = this.eventToCanvas(e);
-    this.press = {start: p, now: p, world: this.canvasToWorld(p.x, p.y)};
+    this.pointers.set(e.pointerId, p);
+    if (this.pointers.size === 2) {
+      // A second finger turns the gesture into zoom/pan; no goal is sent for it.
+      this.press = null;
+      const [a, b] = [...this.pointers.values()];
+      this.pinch = {distance: Math.hypot(a.x - b.x, a.y - b.y) || 1,
+                    mid: {x: (a.x + b.x) / 2, y: (a.y + b.y) / 2},
+                    scale: this.scale, offset: {...this.offset}};
+    } else if (this.pointers.size === 1) {
+      this.press = {start: p, now: p, world: this.canvasToWorld(p.x, p.y)};
+    }
     this.invalidate();
   }
 
   pointerMove(e) {
-    if (!this.press) return;
-    this.press.now = this.eventToCanvas(e);
+    if (!this.pointers.has(e.pointerId)) return;
+    const p = this.eventToCanvas(e);
+    this.pointers.set(e.pointerId, p);
+    if (this.pinch && this.pointers.size === 2) {
+      const [a, b] = [...this.pointers.values()], g = this.pinch;
+      const mid = {x: (a.x + b.x) / 2, y: (a.y + b.y) / 2};
+      const scale = Math.min(this.fitScale * ZOOM_IN_LIMIT, Math.max(this.fitScale * ZOOM_OUT_LIMIT,
+                             g.scale * Math.hypot(a.x - b.x, a.y - b.y) / g.distance));
+      const ix = (g.mid.x - g.offset.x) / g.scale, iy = (g.mid.y - g.offset.y) / g.scale;
+      this.scale = scale;
+      this.offset = {x: mid.x - ix * scale, y: mid.y - iy * scale};
+    } else if (this.press) {
+      this.press.now = p;
+    }
     this.invalidate();
   }
 
   pointerUp(e) {
+    this.pointers.delete(e.pointerId);
+    if (this.pinch) {
+      if (this.pointers.size === 0) this.pinch = null;
+      return;
+    }
     if (!this.press) return;
     const press = this.press;
     this.press = null;

@@ -116,6 +116,15 @@ class Browser:
                        start[1] + (end[1] - start[1]) * i / steps)
         self.mouse("mouseReleased", end[0], end[1])
 
+    def wheel(self, x, y, delta_y):
+        self.call("Input.dispatchMouseEvent", type="mouseWheel", x=x, y=y, deltaX=0,
+                  deltaY=delta_y)
+
+    def touch(self, kind, points):
+        """kind: touchStart / touchMove / touchEnd; points: [(x, y), ...] CSS px."""
+        self.call("Input.dispatchTouchEvent", type=kind,
+                  touchPoints=[{"x": x, "y": y, "id": i} for i, (x, y) in enumerate(points)])
+
     def click_element(self, selector):
         box = self.evaluate("(() => { const r = document.querySelector(%s).getBoundingClientRect();"
                             " return [r.left + r.width / 2, r.top + r.height / 2]; })()"
