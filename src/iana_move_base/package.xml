@@ -33,6 +33,5 @@
   <test_depend>actionlib_msgs</test_depend>
   <test_depend>iana_msgs</test_depend>
   <test_depend>iana_sim</test_depend>
-  <test_depend>iana_start_up</test_depend>
   <test_depend>robot_state_publisher</test_depend>
 </package>
