@@ -31,7 +31,7 @@ class FaceTrackerNode:
         self._tf_timeout = rospy.Duration(float(rospy.get_param('~tf_timeout_sec', 0.1)))
         rate_hz = float(rospy.get_param('~command_rate', 10.0))
 
-        self._lock = threading.Lock()  # guards _tracker and _camera
+        self._lock = threading.Lock()  # guards _tracker, _camera and _last_step
         self._tracker = FaceTracker(self._cfg)
         self._tracker.set_enabled(bool(rospy.get_param('~enabled', True)))
         self._camera = None
@@ -86,20 +86,25 @@ class FaceTrackerNode:
             rospy.logerr_throttle(5.0, 'bad head transform: %s' % e)
             return
         with self._lock:
-            self._tracker.on_faces(msg.header.stamp.to_sec(), msg.faces, cam, r)
+            new_target = self._tracker.on_faces(msg.header.stamp.to_sec(), msg.faces, cam, r)
+        if new_target is not None:
+            self._step(rospy.Time.now())  # react now rather than at the next timer tick
 
     def _on_timer(self, event):
-        now = event.current_real.to_sec()
-        dt = 0.0 if self._last_step is None else now - self._last_step
-        self._last_step = now
+        self._step(event.current_real)
+
+    def _step(self, now):
         with self._lock:
-            command = self._tracker.step(now, dt)
-        if command is None:
-            return
-        msg = PanTilt()
-        msg.header.stamp = event.current_real
-        msg.pan, msg.tilt = command
-        self._pub.publish(msg)
+            t = now.to_sec()
+            dt = 0.0 if self._last_step is None else max(0.0, t - self._last_step)
+            self._last_step = t
+            command = self._tracker.step(t, dt)
+            if command is None:
+                return
+            msg = PanTilt()
+            msg.header.stamp = now
+            msg.pan, msg.tilt = command
+            self._pub.publish(msg)
 
 
 def main():
