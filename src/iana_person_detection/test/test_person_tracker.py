@@ -3,7 +3,7 @@
 import numpy as np
 
 from iana_person_detection.face_matching import Gallery, KnownPerson
-from iana_person_detection.person_tracker import PersonTracker, TrackerConfig
+from iana_person_detection.person_tracker import PersonTracker, TrackerConfig, leave_clock
 
 RNG = np.random.default_rng(0)
 
@@ -130,3 +130,15 @@ def test_decided_face_in_place_skips_embedding_until_the_interval():
     assert tracker.claim_without_embedding(0.5, [Box(105, 100, 205, 200), there]) == [track_id, None]
     assert tracker.tracks[0].last_seen == 0.5
     assert tracker.claim_without_embedding(0.95, [here]) == [None]    # 0.55 s since the last embedding
+
+
+def test_leave_clock_follows_image_stamps_while_frames_come_and_the_clock_when_they_stop():
+    assert leave_clock(100.0, None, None, 5.0) == (100.0, False)          # no image yet
+    assert leave_clock(100.0, 98.0, 95.5, 5.0) == (95.5, False)           # slow processing: stamps rule
+    assert leave_clock(110.0, 98.0, 95.5, 5.0) == (110.0, True)           # camera stopped
+    tracker = PersonTracker(TrackerConfig(leave_timeout_sec=5.0), gallery())
+    for k in range(5):
+        tracker.observe(90.0 + 0.1 * k, [frame(ALICE, 950 + k)])
+    assert tracker.expire(leave_clock(97.0, 96.0, 94.0, 5.0)[0]) == []     # last frame at 94 s still recent
+    [left] = tracker.expire(leave_clock(102.0, 96.0, 94.0, 5.0)[0])        # nothing processed for 6 s
+    assert left.person.name == "Alice"

@@ -20,7 +20,7 @@ from .face_embedding import FaceEmbedder
 from .face_matching import Gallery, KnownPerson
 from .image_conversion import ImageError, image_to_rgb, rgb_to_fields
 from .person_data_node import person_to_msg
-from .person_tracker import TrackerConfig
+from .person_tracker import TrackerConfig, leave_clock
 from .pipeline import PersonDetectionPipeline, PipelineConfig
 
 
@@ -151,14 +151,12 @@ class PersonDetectionNode:
         if self.pipeline is None or now <= 0.0:
             return
         with self.lock:
-            # While images arrive, time is measured in image stamps: a slow machine that processes one
-            # frame every 2 s must not declare people "left" between two frames that both show them.
-            flowing = self.last_processed is not None and now - self.last_processed <= self.camera_timeout
-            if not flowing and self.last_processed is not None and not self.camera_silent:
+            reference, silent = leave_clock(now, self.last_processed, self.last_stamp, self.camera_timeout)
+            if silent and not self.camera_silent:
                 rospy.logerr("no wide camera image processed for %.1f s; people in view will be reported as left",
                              now - self.last_processed)
-            self.camera_silent = not flowing and self.last_processed is not None
-            left = self.pipeline.expire(self.last_stamp if flowing else now)
+            self.camera_silent = silent
+            left = self.pipeline.expire(reference)
         for event in left:
             header = Header(stamp=rospy.Time.from_sec(event.last_seen))
             if event.person is not None:

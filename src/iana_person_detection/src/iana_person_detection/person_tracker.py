@@ -238,3 +238,23 @@ def _iou(box, last_box) -> float:
     union = ((box.x_max - box.x_min) * (box.y_max - box.y_min) +
              (last_box[2] - last_box[0]) * (last_box[3] - last_box[1]) - inter)
     return inter / union if union > 0 else 0.0
+
+
+def leave_clock(now: float, last_processed: Optional[float], last_stamp: Optional[float],
+                camera_timeout: float) -> Tuple[float, bool]:
+    """The time to expire tracks against, and whether the camera counts as stopped.
+
+    While images are processed (the last one less than camera_timeout ago, by the clock), time is the
+    newest processed image stamp: a slow machine that processes one frame every 2 s must not report
+    people as left between two frames that both show them. When images stop, the clock takes over so
+    that people in view are still reported as left.
+
+    Args:
+        now: current time [s]; last_processed: clock time the newest image was processed [s] or None;
+        last_stamp: that image's stamp [s] or None; camera_timeout: [s].
+    """
+    if last_processed is None or last_stamp is None:
+        return now, False
+    if now - last_processed <= camera_timeout:
+        return last_stamp, False
+    return now, True
