@@ -1,0 +1,120 @@
+"""Extended Rational Explorer (thesis 3.8.4) as a ROS-free decision core.
+
+Each update(grid, pose, now) returns what the driving layer should do next:
+  GOAL     drive to decision.goal (through move_base); keep driving while the goal stays the same
+  RANDOM   drive randomly for random_duration s (the robot stands on unknown/occupied cells, or every
+           reachable frontier is blacklisted); afterwards the blacklist is forgotten, since the robot
+           now stands elsewhere and the map has changed
+  COMPLETE no reachable frontier is left: the map is closed
+  STUCK    frontiers remain but none could be reached, even after max_random_fallbacks random drives
+The caller reports goal results with goal_failed()/goal_reached(); no progress toward the goal for
+progress_timeout s blacklists it as well (explore_lite's rule).
+"""
+import math
+import random
+from dataclasses import dataclass, field
+
+from iana_driver.frontiers import detect_frontiers
+from iana_driver.selection import Blacklist, SelectionConfig, select_frontier
+
+GOAL, RANDOM, COMPLETE, STUCK = "goal", "random", "complete", "stuck"
+
+
+@dataclass
+class FrontierExplorerConfig:
+    occupied_threshold: int = 50      # %: cells at or above are obstacles (thesis t)
+    robot_radius: float = 0.22        # m: Kobuki 0.18 + margin for the 5 cm grid
+    min_frontier_size: float = 0.3    # m
+    snap_radius: float = 0.3          # m: how far the BFS start may move off the robot's own cell
+    progress_timeout: float = 30.0    # s without getting progress_distance closer to the goal
+    progress_distance: float = 0.2    # m
+    blacklist_radius: float = 0.5     # m
+    random_duration: float = 15.0     # s of random driving per fallback
+    max_random_fallbacks: int = 3     # consecutive fallbacks with frontiers left before STUCK
+    selection: SelectionConfig = field(default_factory=SelectionConfig)
+
+    def validate(self):
+        self.selection.validate()
+        for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
+                  "progress_distance", "blacklist_radius", "random_duration"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ValueError("%s must be finite and >= 0" % k)
+        if not 0 < self.occupied_threshold <= 100:
+            raise ValueError("occupied_threshold must be in (0, 100]")
+        if self.max_random_fallbacks < 0:
+            raise ValueError("max_random_fallbacks must be >= 0")
+
+
+@dataclass
+class Decision:
+    kind: str
+    goal: tuple = None              # (x, y) m for GOAL
+    reason: str = ""
+    frontiers: list = field(default_factory=list)
+
+
+class FrontierExplorer:
+    def __init__(self, config, rng=None):
+        config.validate()
+        self.cfg = config
+        self.rng = rng or random.Random()
+        self.blacklist = Blacklist(config.blacklist_radius)
+        self.goal = None
+        self._best_distance = None      # m, closest the robot came to the current goal
+        self._progress_time = None
+        self.fallbacks = 0              # consecutive random fallbacks while frontiers remain
+        self.goals_sent = 0
+        self.goals_failed = 0
+        self.frontiers = []
+
+    def goal_failed(self, reason=""):
+        if self.goal is not None:
+            self.blacklist.add(self.goal)
+            self.goals_failed += 1
+        self.goal = None
+
+    def goal_reached(self):
+        self.goal = None
+        self.fallbacks = 0
+
+    def random_done(self):
+        """The random drive of a RANDOM decision is over."""
+        self.blacklist.clear()
+
+    def _check_progress(self, pose, now):
+        d = math.hypot(pose[0] - self.goal[0], pose[1] - self.goal[1])
+        if self._best_distance is None or d < self._best_distance - self.cfg.progress_distance:
+            self._best_distance, self._progress_time = d, now
+            return True
+        return now - self._progress_time < self.cfg.progress_timeout
+
+    def update(self, grid, pose, now):
+        """pose = (x, y, yaw) in the grid's frame (m, rad); now in s."""
+        frontiers, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold,
+                                            self.cfg.robot_radius, self.cfg.min_frontier_size,
+                                            self.cfg.snap_radius)
+        self.frontiers = frontiers
+        if reach.start is None:
+            self.goal = None
+            return Decision(RANDOM, reason="the robot stands on unknown or occupied cells")
+        if self.goal is not None and not self._check_progress(pose, now):
+            self.goal_failed("no progress")
+        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal, self.blacklist, self.rng)
+        if chosen is None:
+            self.goal = None
+            if not frontiers:
+                return Decision(COMPLETE, reason="no reachable frontier left", frontiers=frontiers)
+            if self.fallbacks >= self.cfg.max_random_fallbacks:
+                return Decision(STUCK, reason="%d frontiers left, none reachable after %d random drives"
+                                % (len(frontiers), self.fallbacks), frontiers=frontiers)
+            self.fallbacks += 1
+            return Decision(RANDOM, reason="all %d reachable frontiers are blacklisted" % len(frontiers),
+                            frontiers=frontiers)
+        if self.goal is None or math.hypot(chosen.goal[0] - self.goal[0], chosen.goal[1] - self.goal[1]) \
+                >= self.cfg.selection.same_goal_radius:
+            self.goal = chosen.goal
+            self._best_distance, self._progress_time = None, now
+            self._check_progress(pose, now)
+            self.goals_sent += 1
+        return Decision(GOAL, goal=self.goal, frontiers=frontiers)

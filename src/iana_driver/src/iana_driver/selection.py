@@ -1,0 +1,88 @@
+"""Choosing one frontier: cost, hysteresis and blacklist.
+
+cost = distance_weight * path_distance [m]
+       - gain_weight * size [m of frontier, a proxy for the unknown area seen on arrival]
+       + heading_weight * |heading change to the goal| [rad]
+Lowest wins. The current goal's cost is lowered by hysteresis_bonus while its frontier exists, so the
+explorer does not flip between two nearly equal frontiers as the map grows (the thesis' oscillation in
+corridors, 7.3/8.2). "nearest" takes the smallest path distance (thesis "closest"); "random" draws a
+frontier with probability proportional to its size (like the thesis picking a random frontier point).
+"""
+import math
+from dataclasses import dataclass, field
+
+STRATEGIES = ("cost", "nearest", "random")
+
+
+@dataclass
+class SelectionConfig:
+    strategy: str = "cost"
+    distance_weight: float = 1.0    # 1/m
+    gain_weight: float = 0.5        # 1/m
+    heading_weight: float = 0.3     # 1/rad
+    hysteresis_bonus: float = 1.0   # cost units kept by the current goal
+    same_goal_radius: float = 0.5   # m: a frontier goal this close to the current one is "the same"
+
+    def validate(self):
+        if self.strategy not in STRATEGIES:
+            raise ValueError("strategy must be one of %s, not %r" % (", ".join(STRATEGIES), self.strategy))
+        for k in ("distance_weight", "gain_weight", "heading_weight", "hysteresis_bonus", "same_goal_radius"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ValueError("%s must be finite and >= 0" % k)
+
+
+def heading_change(robot_pose, goal):
+    """|angle| (rad) between the robot's heading and the bearing to goal; robot_pose = (x, y, yaw)."""
+    x, y, yaw = robot_pose
+    bearing = math.atan2(goal[1] - y, goal[0] - x)
+    return abs(math.atan2(math.sin(bearing - yaw), math.cos(bearing - yaw)))
+
+
+def frontier_cost(cfg, frontier, robot_pose):
+    return (cfg.distance_weight * frontier.path_distance - cfg.gain_weight * frontier.size
+            + cfg.heading_weight * heading_change(robot_pose, frontier.goal))
+
+
+def _dist(a, b):
+    return math.hypot(a[0] - b[0], a[1] - b[1])
+
+
+@dataclass
+class Blacklist:
+    """Goals that failed or made no progress; a frontier whose goal lies within radius is skipped."""
+    radius: float = 0.5             # m
+    points: list = field(default_factory=list)
+
+    def add(self, xy):
+        self.points.append((float(xy[0]), float(xy[1])))
+
+    def contains(self, xy):
+        return any(_dist(p, xy) < self.radius for p in self.points)
+
+    def clear(self):
+        self.points.clear()
+
+
+def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=None, rng=None):
+    """The frontier to drive to, or None when every one is blacklisted (or there is none)."""
+    candidates = [f for f in frontiers if blacklist is None or not blacklist.contains(f.goal)]
+    if not candidates:
+        return None
+    if cfg.strategy == "nearest":
+        return min(candidates, key=lambda f: f.path_distance)
+    if cfg.strategy == "random":
+        total = sum(f.size for f in candidates)
+        pick = (rng.random() if rng else 0.5) * total
+        for f in candidates:
+            pick -= f.size
+            if pick <= 0:
+                return f
+        return candidates[-1]
+
+    def cost(f):
+        c = frontier_cost(cfg, f, robot_pose)
+        if current_goal is not None and _dist(f.goal, current_goal) < cfg.same_goal_radius:
+            c -= cfg.hysteresis_bonus
+        return c
+    return min(candidates, key=cost)
