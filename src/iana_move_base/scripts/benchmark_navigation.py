@@ -20,7 +20,7 @@ import numpy as np
 import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, Twist
 from iana_msgs.msg import BumperEvent
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid
@@ -41,6 +41,17 @@ class GroundTruth:
 
     def cell(self, x, y):
         return int((y - self.oy) / self.res), int((x - self.ox) / self.res)
+
+    def region_of(self, x, y):
+        """Connected region of the traversable cell nearest to (x, y): a robot touching a wall sits on a cell
+        closer than ROBOT_RADIUS to it, which belongs to no region."""
+        r0, c0 = self.cell(x, y)
+        for k in range(0, 10):
+            win = self.labels[max(0, r0 - k):r0 + k + 1, max(0, c0 - k):c0 + k + 1]
+            found = win[win > 0]
+            if len(found):
+                return int(np.bincount(found).argmax())
+        return 0
 
     def world(self, r, c):
         return self.ox + (c + 0.5) * self.res, self.oy + (r + 0.5) * self.res
@@ -120,7 +131,10 @@ def main():
     rng = random.Random(args.seed)
 
     lock = threading.Lock()
-    state = {'pose': None, 'travelled': 0.0, 'bumps': 0}
+    # Contacts are split by what the robot was doing: "driving" (a non-zero command within the last 0.3 s,
+    # the robot's fault) or "stopped" (a walking person ran into the standing robot; the simulator's people do
+    # not avoid it).
+    state = {'pose': None, 'travelled': 0.0, 'bumps': 0, 'bumps_stopped': 0, 'last_motion_cmd': rospy.Time(0)}
 
     def on_pose(msg):
         with lock:
@@ -133,10 +147,19 @@ def main():
     def on_bumper(msg):
         if msg.state == BumperEvent.PRESSED:
             with lock:
-                state['bumps'] += 1
+                if (rospy.Time.now() - state['last_motion_cmd']).to_sec() < 0.3:
+                    state['bumps'] += 1
+                else:
+                    state['bumps_stopped'] += 1
+
+    def on_cmd(msg):
+        if abs(msg.linear.x) > 1e-3 or abs(msg.angular.z) > 1e-3:
+            with lock:
+                state['last_motion_cmd'] = rospy.Time.now()
 
     rospy.Subscriber('sim/ground_truth/pose', PoseStamped, on_pose)
     rospy.Subscriber('mobile_base/events/bumper', BumperEvent, on_bumper)
+    rospy.Subscriber('mobile_base/commands/velocity', Twist, on_cmd)
     truth = GroundTruth(rospy.wait_for_message('sim/ground_truth/map', OccupancyGrid, timeout=60.0))
     tf = tf2_ros.Buffer()
     tf2_ros.TransformListener(tf)
@@ -146,11 +169,39 @@ def main():
     while not rospy.is_shutdown() and state['pose'] is None:
         rospy.sleep(0.1)
 
+    def summarize(final):
+        reach = [r for r in results if not r['unreachable']]
+        ok = [r for r in reach if r['state'] == GoalStatus.SUCCEEDED]
+        unr = [r for r in results if r['unreachable']]
+
+        def stat(key, rows):
+            vals = [r[key] for r in rows if r.get(key) is not None]
+            return (round(float(np.mean(vals)), 3), round(float(np.max(vals)), 3)) if vals else (None, None)
+
+        summary = {
+            'label': args.label, 'goals': len(results), 'reachable': len(reach), 'succeeded': len(ok),
+            'success_rate': round(len(ok) / len(reach), 3) if reach else None,
+            'bumper_contacts': sum(r['bumps'] for r in results),
+            'bumper_contacts_while_stopped': sum(r.get('bumps_while_stopped', 0) for r in results),
+            'error_map_mean_max': stat('error_map', ok), 'error_true_mean_max': stat('error_true', ok),
+            'yaw_error_map_mean_max': stat('yaw_error_map', ok),
+            'path_ratio_mean_max': stat('path_ratio', ok), 'path_ratio_goal_mean_max': stat('path_ratio_goal', ok),
+            'time_mean_max': stat('time', ok),
+            'unreachable': len(unr), 'unreachable_aborted': sum(1 for r in unr if r['state'] == GoalStatus.ABORTED),
+            'unreachable_abort_time_max': max((r['time'] for r in unr), default=None),
+            'failures': [(r['goal'], r['state'], r['text']) for r in reach if r['state'] != GoalStatus.SUCCEEDED],
+        }
+        if final:
+            print('SUMMARY ' + json.dumps(summary), flush=True)
+        if args.out:
+            with open(args.out, 'w') as f:
+                json.dump({'summary': summary, 'results': results}, f, indent=1)
+
     results = []
     for k in range(args.goals):
         with lock:
             start = (state['pose'].position.x, state['pose'].position.y)
-        region = truth.labels[truth.cell(*start)]
+        region = truth.region_of(*start)
         unreachable = rng.random() < args.unreachable_fraction
         candidates = np.argwhere((truth.clearance >= GOAL_CLEARANCE) &
                                  ((truth.labels != region) if unreachable else (truth.labels == region)))
@@ -172,7 +223,7 @@ def main():
         goal.target_pose.pose.orientation.w = math.cos(gyaw / 2)
         with lock:
             state['travelled'] = 0.0
-            bumps0 = state['bumps']
+            bumps0, stopped0 = state['bumps'], state['bumps_stopped']
         t0 = rospy.Time.now()
         client.send_goal(goal)
         finished = client.wait_for_result(rospy.Duration(args.timeout))
@@ -185,9 +236,11 @@ def main():
             p = state['pose']
             travelled = state['travelled']
             bumps = state['bumps'] - bumps0
+            bumps_stopped = state['bumps_stopped'] - stopped0
         res = {'goal': [round(gx, 3), round(gy, 3), round(gyaw, 3)], 'start': [round(start[0], 3), round(start[1], 3)],
                'unreachable': unreachable, 'state': client.get_state() if finished else -1,
-               'text': client.get_goal_status_text(), 'time': round(elapsed, 2), 'bumps': bumps}
+               'text': client.get_goal_status_text(), 'time': round(elapsed, 2), 'bumps': bumps,
+               'bumps_while_stopped': bumps_stopped}
         if not unreachable:
             try:
                 t = tf.lookup_transform('map', 'base_footprint', rospy.Time(0), rospy.Duration(1.0)).transform
@@ -199,33 +252,19 @@ def main():
             res['yaw_error_true'] = round(angle_diff(yaw_of(p.orientation), gyaw), 4)
             res['travelled'] = round(travelled, 3)
             res['shortest'] = round(shortest, 3) if shortest else None
-            res['path_ratio'] = round(travelled / shortest, 3) if shortest and res['state'] == GoalStatus.SUCCEEDED else None
+            # Odometry drift (identity map -> odom) moves the true end point off the goal, so the ratio uses the
+            # shortest path to where the robot truly ended; the goal-based one is kept for reference.
+            end = (p.position.x, p.position.y)
+            shortest_end = truth.shortest_length(start, end) if truth.traversable[truth.cell(*end)] else None
+            res['shortest_to_end'] = round(shortest_end, 3) if shortest_end else None
+            succeeded = res['state'] == GoalStatus.SUCCEEDED
+            res['path_ratio'] = round(travelled / shortest_end, 3) if shortest_end and succeeded else None
+            res['path_ratio_goal'] = round(travelled / shortest, 3) if shortest and succeeded else None
         results.append(res)
         print(json.dumps(res), flush=True)
+        summarize(False)  # the file is complete after every goal, should the run be cut short
 
-    reach = [r for r in results if not r['unreachable']]
-    ok = [r for r in reach if r['state'] == GoalStatus.SUCCEEDED]
-    unr = [r for r in results if r['unreachable']]
-
-    def stat(key, rows):
-        vals = [r[key] for r in rows if r.get(key) is not None]
-        return (round(float(np.mean(vals)), 3), round(float(np.max(vals)), 3)) if vals else (None, None)
-
-    summary = {
-        'label': args.label, 'goals': len(results), 'reachable': len(reach), 'succeeded': len(ok),
-        'success_rate': round(len(ok) / len(reach), 3) if reach else None,
-        'bumper_contacts': sum(r['bumps'] for r in results),
-        'error_map_mean_max': stat('error_map', ok), 'error_true_mean_max': stat('error_true', ok),
-        'yaw_error_map_mean_max': stat('yaw_error_map', ok),
-        'path_ratio_mean_max': stat('path_ratio', ok), 'time_mean_max': stat('time', ok),
-        'unreachable': len(unr), 'unreachable_aborted': sum(1 for r in unr if r['state'] == GoalStatus.ABORTED),
-        'unreachable_abort_time_max': max((r['time'] for r in unr), default=None),
-        'failures': [(r['goal'], r['state'], r['text']) for r in reach if r['state'] != GoalStatus.SUCCEEDED],
-    }
-    print('SUMMARY ' + json.dumps(summary), flush=True)
-    if args.out:
-        with open(args.out, 'w') as f:
-            json.dump({'summary': summary, 'results': results}, f, indent=1)
+    summarize(True)
 
 
 if __name__ == '__main__':

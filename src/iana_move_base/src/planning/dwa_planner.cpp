@@ -139,7 +139,10 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
       if (iw == nw && (w_lo > 0.0 || w_hi < 0.0)) continue;
       if (std::fabs(v) < 1e-3) {
         if (std::fabs(w) < 1e-3) continue;  // standing still makes no progress
-        if (std::fabs(w) < config_.min_in_place_vel_theta) continue;
+        // An in-place turn slower than min_in_place_vel_theta stalls the Kobuki, and from standstill the window
+        // holds only slower ones: turning would then never start, and a robot facing a wall would be stuck.
+        // So the turn is commanded at the minimum speed the base can turn at.
+        if (std::fabs(w) < config_.min_in_place_vel_theta) w = std::copysign(config_.min_in_place_vel_theta, w);
       }
       ++result.evaluated;
       int max_cost = 0;

@@ -119,6 +119,18 @@ TEST(DwaPlanner, TurnsTowardsAPathBehind) {
   EXPECT_GT(r.cmd.w, 0.1);  // path to the left: turn left
 }
 
+TEST(DwaPlanner, FromStandstillFacingAWallItTurnsInPlace) {
+  Scene scene;
+  for (int k = -20; k <= 20; ++k) scene.Add(0.30, 0.05 * k);  // wall 0.3 m ahead: every forward arc collides
+  scene.Finish();
+  DwaConfig c;
+  DwaPlanner dwa(c);
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.0, 0.0}, StraightPlan({0, 0}, {0.0, 1.8}), 0.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.cmd.v, 0.0);
+  EXPECT_GE(r.cmd.w, c.min_in_place_vel_theta);  // towards the path on the left
+}
+
 TEST(DwaPlanner, RespectsTheDynamicWindow) {
   Scene scene;
   scene.Finish();
