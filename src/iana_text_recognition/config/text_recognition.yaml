@@ -20,9 +20,10 @@ number_detection:
 # --- Scale and region ----------------------------------------------------------------------------
 reference_name_line_height_px: 40.0  # px; puts room digits (~3x a line) above number min height 80
 min_scale: 0.5                       # never shrink more (small text would vanish)
-max_scale: 3.0                       # never enlarge more (cost grows with the square; text < 13 px is unreadable)
+max_scale: 4.0                       # never enlarge more (cost grows with the square; lines < 12 px are unreadable)
 min_line_height_px: 6                # px at the native scale: smallest line used to estimate the scale
-estimate_min_text_ratio: 0.35        # fill ratio for the horizontal-only smear of the scale estimate
+estimate_min_text_ratio: 0.35        # fill ratio (of the rotated rectangle) for the scale estimate's smear
+estimate_close_height_px: 3          # px; the estimate's smear is [kernel_close width, this]: keeps slanted lines whole
 region_margin_lines: [4.0, 9.0, 8.0, 4.0]  # line heights added left, up, right, down around the lines found
 
 # --- Light and binarisation -----------------------------------------------------------------------

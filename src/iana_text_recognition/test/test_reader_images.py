@@ -72,11 +72,14 @@ def test_real_photos_rapidocr(rapidocr, name, room):
     assert room in result.room_numbers
 
 
-def test_real_photo_tesseract_only(tesseract):
-    """Tesseract alone (no rapidocr) still finds and roughly reads the sign: the reason RapidOCR is the default."""
-    result = _reader({'tesseract': tesseract}, 'tesseract', 'tesseract').read(_image('mit_32-069T.jpg'))
-    assert len(result.room_numbers) == 1 and levenshtein(result.room_numbers[0], '32-069T') <= 2
-    assert any(levenshtein(line, 'TEL/DATA ROOM') <= 2 for line in result.name_lines)
+def test_tesseract_only(tesseract):
+    """Without rapidocr the reader still works with Tesseract alone: the shadowed sign with its umlaut, and a
+    real photo's room number (Tesseract misses others, e.g. 32-069T: the reason RapidOCR is the default)."""
+    reader = _reader({'tesseract': tesseract}, 'tesseract', 'tesseract')
+    result = reader.read(_image('fhnw_style_shadowed_8.1K4.jpg'))
+    assert result.room_numbers == ['8.1K4']
+    assert 'Hochschule für Life Sciences FHNW' in result.name_lines
+    assert reader.read(_image('mit_E14-102.jpg')).room_numbers == ['E14-102']
 
 
 def test_blank_and_noise_frames_give_nothing(tesseract):

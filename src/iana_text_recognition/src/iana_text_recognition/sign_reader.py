@@ -3,7 +3,7 @@ reads each deskewed crop, then wrapped lines are joined and the texts corrected 
 
 import logging
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import List, Optional, Sequence, Tuple
 
 import cv2
@@ -14,7 +14,7 @@ from .detection_config import NAME_DETECTION_DEFAULTS, NUMBER_DETECTION_DEFAULTS
 from .illumination import binarize_text, flatten_illumination, to_gray
 from .lexicon import Lexicon, RoomNumberGrammar
 from .line_joining import Line, join_wrapped_lines, merge_same_line_boxes, split_stacked_lines
-from .text_detector import Box, detect_text_boxes, remove_background_pattern
+from .text_detector import Box, detect_text_boxes, line_blobs, remove_background_pattern
 
 LOG = logging.getLogger(__name__)
 
@@ -36,7 +36,8 @@ class ReaderConfig:
     min_scale: float = 0.5
     min_line_height_px: int = 6           # smallest text line looked for at the native scale
     estimate_min_text_ratio: float = 0.35  # a horizontal-only smear fills less of a line's box
-    max_scale: float = 3.0
+    estimate_close_height_px: int = 3     # px; a little vertical smear keeps slanted (oblique) lines whole
+    max_scale: float = 4.0
     # Region searched around the lines found at the native scale, in line heights (left, up, right, down).
     region_margin_lines: Sequence[float] = (4.0, 9.0, 8.0, 4.0)
     # Lighting estimate: wider than the room number's strokes (~20 px at the reference scale).
@@ -122,18 +123,21 @@ class SignReader:
         whole = Box(0, 0, width, height)
         binary = binarize_text(flatten_illumination(gray, self.config.background_kernel_px),
                                self.config.max_text_brightness)
-        # The name detector with a horizontal-only smear: at an unknown scale the thesis' 10 px vertical
-        # closing would fuse small lines into one block and hide their height.
-        estimator = replace(self.config.name_detection,
-                            kernel_close_shape=(self.config.name_detection.kernel_close_shape[0], 1),
-                            threshold_min_text_ratio=self.config.estimate_min_text_ratio,
-                            threshold_min_height=self.config.min_line_height_px,
-                            threshold_min_width=2 * self.config.min_line_height_px)
-        boxes = [b for b in detect_text_boxes(binary, estimator)
-                 if b.width >= 2 * b.height and b.height <= height / 4]
+        # The name detector's steps with a (nearly) horizontal smear: at an unknown scale the thesis' 10 px
+        # vertical closing would fuse small lines into one block and hide their height. The rotated
+        # rectangle of each blob measures a line's height also when perspective slants it.
+        boxes, heights = [], []
+        for box, rotated_height, rotated_width in line_blobs(binary, self.config.name_detection.kernel_grad_shape,
+                                                              (self.config.name_detection.kernel_close_shape[0],
+                                                               self.config.estimate_close_height_px),
+                                                              self.config.estimate_min_text_ratio):
+            if (rotated_height >= self.config.min_line_height_px and rotated_width >= 2 * rotated_height
+                    and box.height <= height / 4):
+                boxes.append(box)
+                heights.append(rotated_height)
         if not boxes:
             return 1.0, whole
-        line = float(np.median([b.height for b in boxes]))
+        line = float(np.median(heights))
         scale = float(np.clip(self.config.reference_name_line_height_px / line,
                               self.config.min_scale, self.config.max_scale))
         m = self.config.region_margin_lines

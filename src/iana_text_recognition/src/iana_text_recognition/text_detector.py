@@ -73,3 +73,25 @@ def detect_text_boxes(binary: np.ndarray, config: DetectorConfig) -> List[Box]:
         boxes.append(Box(x, y, x + w, y + h))
     boxes.sort(key=lambda b: (b.y_min, b.x_min))
     return boxes
+
+
+def line_blobs(binary: np.ndarray, grad_shape, close_shape, min_fill: float):
+    """Smeared text blobs as (axis-aligned box, rotated height, rotated width) [px], for scale estimation.
+
+    The rotated rectangle's short side is a line's height even when perspective slants the line.
+    """
+    grad_kernel = cv2.getStructuringElement(cv2.MORPH_RECT, tuple(grad_shape))
+    edges = cv2.morphologyEx(binary, cv2.MORPH_GRADIENT, grad_kernel)
+    smeared = cv2.morphologyEx(edges, cv2.MORPH_CLOSE, cv2.getStructuringElement(cv2.MORPH_RECT, tuple(close_shape)))
+    contours, _ = cv2.findContours(smeared, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    blobs = []
+    for contour in contours:
+        (_, _), (w, h), _ = cv2.minAreaRect(contour)
+        short, long_ = min(w, h), max(w, h)
+        if short < 1:
+            continue
+        if cv2.contourArea(contour) < min_fill * short * long_:
+            continue
+        x, y, bw, bh = cv2.boundingRect(contour)
+        blobs.append((Box(x, y, x + bw, y + bh), float(short), float(long_)))
+    return blobs

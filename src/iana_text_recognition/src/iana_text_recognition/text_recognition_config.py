@@ -30,6 +30,8 @@ def reader_config_from_params(params: dict) -> ReaderConfig:
         min_scale=get('min_scale', float),
         max_scale=get('max_scale', float),
         min_line_height_px=get('min_line_height_px', int),
+        estimate_min_text_ratio=get('estimate_min_text_ratio', float),
+        estimate_close_height_px=get('estimate_close_height_px', int),
         region_margin_lines=tuple(float(v) for v in params.get('region_margin_lines', defaults.region_margin_lines)),
         background_kernel_px=get('background_kernel_px', int),
         max_text_brightness=get('max_text_brightness', float),
