@@ -7,31 +7,32 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp sensor_msgs nav_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs map_msgs iana_msgs)
+  geometry_msgs iana_msgs map_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(ZLIB REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES iana_slam_core
-  CATKIN_DEPENDS roscpp sensor_msgs nav_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs map_msgs iana_msgs
+  CATKIN_DEPENDS geometry_msgs iana_msgs map_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
   DEPENDS EIGEN3 ZLIB)
 
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS})
 
 # ROS-free core: no catkin include directories on purpose.
 add_library(iana_slam_core STATIC
-  src/slam/range_scan.cpp
-  src/slam/likelihood_field.cpp
-  src/slam/scan_matcher.cpp
-  src/slam/pose_graph.cpp
-  src/slam/occupancy_grid.cpp
-  src/slam/map_io.cpp
-  src/slam/slam_system.cpp
-  src/slam/localizer.cpp
   src/io/carmen_log.cpp
-  src/io/relation_metric.cpp)
-target_link_libraries(iana_slam_core ${ZLIB_LIBRARIES})
+  src/io/relation_metric.cpp
+  src/slam/likelihood_field.cpp
+  src/slam/localizer.cpp
+  src/slam/map_io.cpp
+  src/slam/occupancy_grid.cpp
+  src/slam/pose_graph.cpp
+  src/slam/range_scan.cpp
+  src/slam/scan_matcher.cpp
+  src/slam/slam_system.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(iana_slam_core ${ZLIB_LIBRARIES} Threads::Threads)
 
 add_executable(slam_offline src/tools/slam_offline_main.cpp)
 target_link_libraries(slam_offline iana_slam_core)
@@ -39,17 +40,18 @@ add_executable(slam_eval src/tools/slam_eval_main.cpp)
 target_link_libraries(slam_eval iana_slam_core)
 
 # The ROS wrapper: the only code that includes ros/ros.h.
-add_executable(slam_node src/ros/slam_node.cpp src/ros/msg_conversion.cpp)
+add_executable(slam_node src/ros/msg_conversion.cpp src/ros/slam_node.cpp)
 target_include_directories(slam_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(slam_node iana_slam_core ${catkin_LIBRARIES})
 add_dependencies(slam_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS iana_slam_core slam_offline slam_eval slam_node
+install(TARGETS iana_slam_core slam_eval slam_node slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/render_map.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(_t scan_matcher occupancy_grid map_io pose_graph slam_system localizer carmen_log relation_metric)

@@ -17,7 +17,6 @@
   <depend>std_srvs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
-  <depend>tf2_geometry_msgs</depend>
   <depend>map_msgs</depend>
   <depend>iana_msgs</depend>
   <build_depend>eigen</build_depend>

@@ -7,7 +7,8 @@ base_frame: base_footprint    # architecture.md: odometry publishes odom -> base
 tf_publish_rate: 30.0         # Hz; map -> odom from a timer, independent of scan matching (>= 20 required)
 transform_tolerance: 0.1      # s; map -> odom is stamped this far ahead, as gmapping/amcl do
 map_update_interval: 2.0      # s; rebuilding the map costs O(nodes); 2 s keeps CPU low on big maps
-tf_wait_timeout: 0.1          # s; how long a scan waits for odom -> base TF before it is dropped
+tf_wait_timeout: 0.1          # s; how long a scan waits for odom -> base TF at its stamp
+tf_max_lag: 0.2               # s; after that wait, odometry up to this much older/newer is used instead of dropping
 time_jump_tolerance: 1.0      # s; a scan older than the last by more resets SLAM (bag loop)
 max_queued_scans: 3           # scans waiting for the matcher; older ones are dropped if it falls behind
 # map_save_prefix defaults to $ROS_HOME/iana_map (writes iana_map.pgm + iana_map.yaml)

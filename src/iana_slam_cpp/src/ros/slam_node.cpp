@@ -43,6 +43,7 @@ struct NodeConfig {
   double transform_tolerance = 0.1;    // s
   double map_update_interval = 2.0;    // s
   double tf_wait_timeout = 0.1;        // s
+  double tf_max_lag = 0.2;             // s
   double time_jump_tolerance = 1.0;    // s
   int max_queued_scans = 3;
 };
@@ -93,6 +94,10 @@ class SlamNode {
     }
     queue_cv_.notify_all();
     if (worker_.joinable()) worker_.join();
+    if (processed_scans_ > 0) {
+      ROS_INFO("slam_node: processed %zu scans, mean %.2f ms per scan", processed_scans_,
+               1e3 * processing_seconds_ / processed_scans_);
+    }
   }
 
  private:
@@ -110,6 +115,7 @@ class SlamNode {
     p.param("transform_tolerance", config_.transform_tolerance, config_.transform_tolerance);
     p.param("map_update_interval", config_.map_update_interval, config_.map_update_interval);
     p.param("tf_wait_timeout", config_.tf_wait_timeout, config_.tf_wait_timeout);
+    p.param("tf_max_lag", config_.tf_max_lag, config_.tf_max_lag);
     p.param("time_jump_tolerance", config_.time_jump_tolerance, config_.time_jump_tolerance);
     p.param("max_queued_scans", config_.max_queued_scans, config_.max_queued_scans);
     if (!(config_.tf_publish_rate > 0.0)) config_.tf_publish_rate = 30.0;
@@ -152,18 +158,27 @@ class SlamNode {
     last_scan_stamp_ = stamp;
     geometry_msgs::TransformStamped odom_base, odom_laser;
     std::string error;
+    ros::Time lookup_time = stamp;
     if (!tf_buffer_.canTransform(config_.odom_frame, config_.base_frame, stamp, ros::Duration(config_.tf_wait_timeout),
-                                 &error) ||
-        !tf_buffer_.canTransform(config_.odom_frame, msg->header.frame_id, stamp, ros::Duration(0.0), &error)) {
-      ROS_WARN_THROTTLE(5.0, "slam_node: waiting for TF %s -> %s / %s at %.3f: %s", config_.odom_frame.c_str(),
-                        config_.base_frame.c_str(), msg->header.frame_id.c_str(), stamp.toSec(), error.c_str());
-      return;
+                                 &error)) {
+      // Odometry that lags the scan a little (bags, slow drivers): use its latest pose if it is
+      // recent enough, rather than dropping the scan.
+      try {
+        const ros::Time latest = tf_buffer_.lookupTransform(config_.odom_frame, config_.base_frame, ros::Time(0)).header.stamp;
+        if (std::abs((latest - stamp).toSec()) <= config_.tf_max_lag) lookup_time = latest;
+      } catch (const tf2::TransformException&) {
+      }
+      if (lookup_time == stamp) {
+        ROS_WARN_THROTTLE(5.0, "slam_node: waiting for TF %s -> %s at %.3f: %s", config_.odom_frame.c_str(),
+                          config_.base_frame.c_str(), stamp.toSec(), error.c_str());
+        return;
+      }
     }
     try {
-      odom_base = tf_buffer_.lookupTransform(config_.odom_frame, config_.base_frame, stamp);
-      odom_laser = tf_buffer_.lookupTransform(config_.odom_frame, msg->header.frame_id, stamp);
+      odom_base = tf_buffer_.lookupTransform(config_.odom_frame, config_.base_frame, lookup_time);
+      odom_laser = tf_buffer_.lookupTransform(config_.odom_frame, msg->header.frame_id, lookup_time);
     } catch (const tf2::TransformException& e) {
-      ROS_WARN_THROTTLE(5.0, "slam_node: TF lookup failed: %s", e.what());
+      ROS_WARN_THROTTLE(5.0, "slam_node: TF lookup of %s failed: %s", msg->header.frame_id.c_str(), e.what());
       return;
     }
     bool upside_down = false;
@@ -231,6 +246,7 @@ class SlamNode {
   }
 
   void Process(const QueuedScan& q) {
+    const ros::WallTime started = ros::WallTime::now();
     slam::Pose2 pose, map_to_odom;
     double score = 1.0;
     if (mapper_) {
@@ -265,6 +281,11 @@ class SlamNode {
     msg.pose.covariance[35] = std::pow(0.0175 * s, 2);
     msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = 1e6;  // not estimated
     pose_pub_.publish(msg);
+    // Cost of matching + graph work per scan, reported for the benchmark (not a control input).
+    processed_scans_ += 1;
+    processing_seconds_ += (ros::WallTime::now() - started).toSec();
+    ROS_INFO_THROTTLE(30.0, "slam_node: %zu scans, mean %.2f ms per scan, %zu dropped", processed_scans_,
+                      1e3 * processing_seconds_ / processed_scans_, dropped_scans_);
   }
 
   void PublishMap(const slam::OccupancyMap& map, const ros::Time& stamp) {
@@ -387,6 +408,9 @@ class SlamNode {
 
   std::mutex map_mutex_;  // guards last_map_
   slam::OccupancyMap last_map_;
+
+  size_t processed_scans_ = 0;     // worker thread only
+  double processing_seconds_ = 0.0;  // worker thread only
 
   std::thread worker_;
 };

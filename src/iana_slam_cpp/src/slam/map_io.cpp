@@ -47,6 +47,18 @@ bool WriteAtomically(const std::string& path, const std::string& content, std::s
   return true;
 }
 
+// Shortest decimal that reads back as the same double (0.05 rather than 0.050000000000000003).
+std::string ExactDecimal(double v) {
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::ostringstream s;
+    s << std::setprecision(precision) << v;
+    if (std::stod(s.str()) == v) return s.str();
+  }
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
 std::string Basename(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -103,10 +115,10 @@ bool SaveMap(const OccupancyMap& map, const std::string& prefix, std::string* er
   const std::string pgm_path = prefix + ".pgm";
   if (!WriteAtomically(pgm_path, pgm.str() + pixels, error)) return false;
   std::ostringstream yaml;
-  yaml << std::setprecision(17);
   yaml << "image: " << Basename(pgm_path) << "\n"
-       << "resolution: " << map.resolution << "\n"
-       << "origin: [" << map.origin_x << ", " << map.origin_y << ", " << map.origin_yaw << "]\n"
+       << "resolution: " << ExactDecimal(map.resolution) << "\n"
+       << "origin: [" << ExactDecimal(map.origin_x) << ", " << ExactDecimal(map.origin_y) << ", "
+       << ExactDecimal(map.origin_yaw) << "]\n"
        << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   return WriteAtomically(prefix + ".yaml", yaml.str(), error);
 }

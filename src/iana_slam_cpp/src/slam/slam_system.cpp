@@ -1,6 +1,8 @@
 #include "iana_slam_cpp/slam/slam_system.h"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace iana_slam_cpp {
 namespace slam {
@@ -137,8 +139,15 @@ void SlamSystem::SearchLoopClosures(int node_id) {
   const Node& node = nodes_[node_id];
   if (static_cast<int>(node.points.size()) < options_.min_points) return;
   const Pose2 node_global = GlobalOf(node_id);
-  // The search only has to land in the refinement's basin: half the points do.
+  // The search only has to land in the refinement's basin: a thinner cloud does.
   const PointCloud2D search_points = VoxelFilter(node.points, options_.loop_search_voxel_size);
+  struct Candidate {
+    const Submap* submap = nullptr;
+    Pose2 guess;  // sensor pose in the submap's (front-end) frame
+    bool found = false;
+    Pose2 measurement;
+  };
+  std::vector<Candidate> candidates;
   for (const auto& s : submaps_) {
     if (!s->finished) continue;
     // Submap centre in the map: the mean of its nodes, carried by its anchor.
@@ -153,24 +162,42 @@ void SlamSystem::SearchLoopClosures(int node_id) {
     cy /= s->nodes.size();
     const Eigen::Vector2d centre = anchor_global * (anchor_local.Inverse() * Eigen::Vector2d(cx, cy));
     if ((centre - node_global.Translation()).norm() > options_.loop_max_distance) continue;
-    // Guess of the node's sensor pose in the submap's (front-end) frame.
     const Pose2 robot_in_submap = anchor_local * Between(anchor_global, node_global);
-    const Pose2 guess = robot_in_submap * node.laser_offset;
-    Pose2 found, refined;
-    double score = 0.0;
-    ++stats_.loop_searches;
-    if (!s->matcher->Match(search_points, guess, options_.loop_linear_window, options_.loop_angular_window,
-                           options_.loop_min_score, &found, &score)) {
-      continue;
-    }
+    Candidate c;
+    c.submap = s.get();
+    c.guess = robot_in_submap * node.laser_offset;
+    candidates.push_back(c);
+  }
+  stats_.loop_searches += candidates.size();
+  auto match = [&](size_t begin, size_t step) {
     RefineOptions refine = options_.refine;
     refine.translation_weight = refine.rotation_weight = 0.0;  // the search result is no prior
-    const double refined_score = RefinePose(s->field, node.points, found, found, refine, &refined);
-    if (refined_score < options_.loop_min_score) continue;
+    for (size_t i = begin; i < candidates.size(); i += step) {
+      Candidate& c = candidates[i];
+      Pose2 found, refined;
+      double score = 0.0;
+      if (!c.submap->matcher->Match(search_points, c.guess, options_.loop_linear_window, options_.loop_angular_window,
+                                    options_.loop_min_score, &found, &score)) {
+        continue;
+      }
+      if (RefinePose(c.submap->field, node.points, found, found, refine, &refined) < options_.loop_min_score) continue;
+      c.found = true;
+      c.measurement = Between(nodes_[c.submap->anchor].local, refined * node.laser_offset.Inverse());
+    }
+  };
+  // Candidates are independent (read-only submaps): split them over threads, then add the
+  // edges in candidate order so the result does not depend on the thread count.
+  const size_t threads = std::max<size_t>(1, std::min<size_t>(options_.loop_search_threads, candidates.size()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(match, t, threads);
+  match(0, threads);
+  for (auto& th : pool) th.join();
+  for (const Candidate& c : candidates) {
+    if (!c.found) continue;
     PoseGraphEdge e;
-    e.from = s->anchor;
+    e.from = c.submap->anchor;
     e.to = node_id;
-    e.measurement = Between(anchor_local, refined * node.laser_offset.Inverse());
+    e.measurement = c.measurement;
     e.information = loop_information_;
     e.robust = true;
     graph_.AddEdge(e);

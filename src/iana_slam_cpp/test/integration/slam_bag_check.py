@@ -59,15 +59,17 @@ class SlamBagTest(unittest.TestCase):
                 cls.map_to_odom.append(t)
 
     def test_1_map_pose_and_tf(self):
-        self.assertTrue(wait_for(lambda: len(self.poses) > 50, 120.0), 'too few slam/pose messages: %d' % len(self.poses))
-        self.assertTrue(wait_for(lambda: len(self.maps) > 2, 30.0), 'map not published repeatedly')
+        # 150 of the bag's 357 scans: about 20 s of driving, several rooms' worth of walls.
+        self.assertTrue(wait_for(lambda: len(self.poses) > 150, 150.0), 'too few slam/pose messages: %d' % len(self.poses))
+        maps_so_far = len(self.maps)
+        self.assertTrue(wait_for(lambda: len(self.maps) > maps_so_far, 30.0), 'map not published repeatedly')
         grid = self.maps[-1]
         self.assertEqual(grid.header.frame_id, 'map')
         self.assertGreater(grid.info.width * grid.info.height, 0)
         self.assertAlmostEqual(grid.info.resolution, 0.05, places=6)
         occupied = sum(1 for v in grid.data if v == 100)
         free = sum(1 for v in grid.data if v == 0)
-        # A floor of a building seen over 8 m of driving: many wall cells, far more free cells.
+        # A floor of a building seen over several metres of driving: many wall cells, far more free cells.
         self.assertGreater(occupied, 300)
         self.assertGreater(free, 3 * occupied)
         self.assertTrue(self.metadata)
@@ -91,7 +93,7 @@ class SlamBagTest(unittest.TestCase):
         with open(prefix + '.yaml') as f:
             text = f.read()
         self.assertIn('image: saved.pgm', text)
-        self.assertIn('resolution: 0.05', text)
+        self.assertIn('resolution: 0.05\n', text)
         with open(prefix + '.pgm', 'rb') as f:
             self.assertEqual(f.read(2), b'P5')
 

@@ -41,6 +41,7 @@ struct SlamOptions {
   double loop_min_score = 0.60;        // mean field value after refinement; lower admits aliasing
   int loop_bnb_depth = 6;              // coarsest block 32 cells = 1.6 m
   double loop_search_voxel_size = 0.1; // m; thinner cloud for the search, full one for refinement
+  int loop_search_threads = 2;         // the machine has 2 cores; results do not depend on this
 
   // Edge uncertainties (1 sigma).
   double odometry_sigma_xy = 0.03;     // m; front-end relative pose between nodes
