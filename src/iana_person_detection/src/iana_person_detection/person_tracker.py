@@ -218,9 +218,11 @@ class PersonTracker:
             return
         if not accepts_update(self.gallery, person_id, embedding, self.config.min_confidence_update):
             return
+        person = self.gallery.get(person_id)
+        if person is None:   # removed from the store since the track was decided
+            return
         self._last_update[person_id] = stamp
         vector = np.asarray(embedding, dtype=np.float32).reshape(1, -1)
-        person = self.gallery.get(person_id)
         updated = KnownPerson(person.id, person.name, append_capped(
             person.vectors, vector, self.config.person_max_feature_vector_count))
         self.gallery.put(updated)
