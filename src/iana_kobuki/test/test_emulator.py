@@ -1,0 +1,68 @@
+import math
+
+import pytest
+
+from iana_kobuki import protocol as p
+from iana_kobuki.emulator import KobukiEmulator
+from iana_kobuki.odometry import KobukiOdometry
+
+
+def run(emu, odo, finder, seconds, cmd=None):
+    for _ in range(int(round(seconds / 0.02))):
+        if cmd is not None:
+            emu.handle_payload(p.base_control(*p.velocity_to_base_control(*cmd)))
+        emu.step(0.02)
+        for payload in finder.feed(emu.feedback_frame()):
+            fb = p.decode_feedback(payload)
+            odo.update(fb.core, fb.inertial)
+
+
+def test_driver_odometry_follows_emulated_base(tmp_path):
+    emu = KobukiEmulator(str(tmp_path / 'kobuki'), seed=1)
+    odo, finder = KobukiOdometry(), p.PacketFinder()
+    run(emu, odo, finder, 0.1)
+    run(emu, odo, finder, 3.0, (0.2, 0.3))
+    s = odo.state
+    assert emu.pose.x > 0.3
+    assert s.x == pytest.approx(emu.pose.x, abs=0.01)
+    assert s.y == pytest.approx(emu.pose.y, abs=0.01)
+    assert s.yaw == pytest.approx(emu.pose.yaw, abs=math.radians(0.5))
+
+
+def test_version_answered_and_faults_counted(tmp_path):
+    emu = KobukiEmulator(str(tmp_path / 'kobuki'))
+    emu.handle_payload(p.request_extra())
+    finder = p.PacketFinder()
+    fb = p.decode_feedback(finder.feed(emu.feedback_frame())[0])
+    assert str(fb.firmware_version) == '1.2.0' and fb.udid is not None
+    emu.corrupt_checksums(2)
+    emu.drop_bytes(5)
+    out = [finder.feed(emu.feedback_frame()) for _ in range(4)]
+    # frame 1 lost its header (dropped bytes: skipped as garbage), frame 2 fails its checksum
+    assert finder.stats.checksum_errors == 1
+    assert [len(o) for o in out] == [0, 0, 1, 1]
+
+
+def test_pty_link(tmp_path):
+    import os
+    import select
+    link = str(tmp_path / 'kobuki')
+    emu = KobukiEmulator(link)
+    emu.start()
+    try:
+        fd = os.open(link, os.O_RDWR | os.O_NOCTTY)
+        finder, got = p.PacketFinder(), []
+        while len(got) < 3:
+            select.select([fd], [], [], 1.0)
+            got += finder.feed(os.read(fd, 1024))
+        os.write(fd, p.frame(p.base_control(200, 0)))
+        for _ in range(50):
+            select.select([fd], [], [], 0.1)
+            os.read(fd, 1024)
+            if emu.wheel_cmd == (0.2, 0.2):
+                break
+        assert emu.wheel_cmd == (0.2, 0.2)
+        os.close(fd)
+    finally:
+        emu.stop()
+    assert not os.path.lexists(link)
