@@ -8,6 +8,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- The IANA packages startup.launch composes are not listed: several of them use this package's URDF
+       in their rostests (test_depend), and catkin orders packages by every dependency, so listing them
+       here would make a cycle. -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>

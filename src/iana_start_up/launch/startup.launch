@@ -1,13 +1,33 @@
 <launch>
-  <!-- IANA's entry point (thesis §4.14): the whole robot, in the simulated office by default. -->
+  <!-- IANA's entry point (thesis §4.14): the whole robot, in the simulated office by default.
+       This file only composes the launch files the other packages ship. -->
   <arg name="sim" default="true" doc="true: IANA's simulator (iana_sim) stands in for the Kobuki, RPLidar, cameras and Arduino; false: the real hardware"/>
-  <arg name="world" default="imvs_office" doc="simulator world (sim:=true only): imvs_office, test_room, test_room_window, test_room_obstacles, test_room_window_obstacles, or a world YAML path"/>
+  <arg name="world" default="imvs_office" doc="simulator world (sim:=true only): imvs_office, test_room, test_room_window, test_room_obstacles, test_room_window_obstacles, willow_garage, or a world YAML path"/>
   <arg name="rviz" default="false" doc="start rviz with IANA's configuration"/>
   <arg name="ui" default="true" doc="start the web interface on http://localhost:8080"/>
+  <arg name="ui_port" default="8080" doc="TCP port of the web interface (bound to 127.0.0.1)"/>
+  <arg name="pan_tilt_driver" default="arduino" doc="sim:=false only: arduino (the Uno on /dev/arduino) or firmware_sim (the real firmware in simavr, hardware in the loop)"/>
+  <arg name="mute" default="false" doc="true: speech is written to WAV files instead of being played"/>
 
   <param name="use_sim_time" value="$(arg sim)"/>
 
+  <!-- The robot model: URDF and robot_state_publisher (TF base_footprint -> sensors). -->
   <include file="$(find iana_start_up)/launch/robot_description.launch"/>
+
+  <!-- Sensors and base: the simulator or the hardware, one topic and frame contract. -->
+  <include if="$(arg sim)" file="$(find iana_start_up)/launch/simulation.launch">
+    <arg name="world" value="$(arg world)"/>
+  </include>
+  <include unless="$(arg sim)" file="$(find iana_start_up)/launch/hardware.launch">
+    <arg name="pan_tilt_driver" value="$(arg pan_tilt_driver)"/>
+  </include>
+
+  <!-- The same IANA on top of either. -->
+  <include file="$(find iana_start_up)/launch/iana.launch">
+    <arg name="ui" value="$(arg ui)"/>
+    <arg name="ui_port" value="$(arg ui_port)"/>
+    <arg name="mute" value="$(arg mute)"/>
+  </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find iana_start_up)/rviz/iana.rviz"/>
 </launch>

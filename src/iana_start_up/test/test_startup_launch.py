@@ -27,18 +27,30 @@ def _node_names(master_uri):
     return nodes
 
 
-@pytest.mark.timeout(180)
-@pytest.mark.parametrize('args', [['sim:=false', 'ui:=false'], []], ids=['hardware-args', 'defaults'])
-def test_startup_comes_up_and_stops_on_ctrl_c(tmp_path, args):
+# The nodes IANA runs on top of either the simulator or the hardware (iana.launch).
+IANA_NODES = {'/robot_state_publisher', '/collision_detector', '/move_base', '/controller_node',
+              '/speech_node', '/person_detection', '/person_data', '/text_recognition',
+              '/door_sign_mapper', '/face_tracker'}
+CASES = {
+    # sim:=false on a machine without the robot: the Arduino driver runs and retries its device.
+    'hardware-args': (['sim:=false', 'ui:=false', 'mute:=true'], IANA_NODES | {'/arduino_controller'}),
+    'defaults': (['mute:=true'], IANA_NODES | {'/simulator', '/user_io_node'}),
+}
+
+
+@pytest.mark.timeout(300)
+@pytest.mark.parametrize('case', sorted(CASES))
+def test_startup_comes_up_and_stops_on_ctrl_c(tmp_path, case):
+    args, expected = CASES[case]
     port = _free_port()
+    args = args + ['ui_port:=%d' % _free_port()]
     env = dict(os.environ, ROS_HOME=str(tmp_path), ROS_MASTER_URI='http://localhost:%d' % port,
                ROS_HOSTNAME='localhost')
     proc = subprocess.Popen(['roslaunch', '-p', str(port), 'iana_start_up', 'startup.launch'] + args,
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
     try:
-        expected = {'/robot_state_publisher'}
-        deadline = time.time() + 90
+        deadline = time.time() + 180
         nodes = set()
         while time.time() < deadline:
             try:
