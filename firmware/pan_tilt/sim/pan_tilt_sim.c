@@ -10,6 +10,7 @@
  *             the UART becomes a pseudo-terminal (simavr's uart_pty) symlinked at LINK, and the
  *             AVR clock is held to the wall clock so host timeouts mean what they say.
  *
+ * --remove-logs deletes the log files at exit (temporary files of a launch).
  * Logs: uart-log lines "<t_us> <byte hex>"; pulse-log lines "<pin> <rise_us> <width_us>" with
  * pin "pan" or "tilt". At the end a line "stats cycles=<n> sleep_cycles=<n> pulses=<n>" goes to
  * stdout. Exit code 0 on a clean run, 2 on bad arguments, 3 if the firmware crashed or stopped.
@@ -185,17 +186,19 @@ static avr_cycle_count_t on_pace(avr_t* avr, avr_cycle_count_t when, void* param
 int main(int argc, char** argv) {
   const char *script = NULL, *pty_link = NULL, *uart_log = NULL, *pulse_log = NULL, *elf = NULL;
   double duration = -1.0;
+  int remove_logs = 0;
   for (int i = 1; i < argc; ++i) {
     if (!strcmp(argv[i], "--script") && i + 1 < argc) script = argv[++i];
     else if (!strcmp(argv[i], "--pty") && i + 1 < argc) pty_link = argv[++i];
     else if (!strcmp(argv[i], "--uart-log") && i + 1 < argc) uart_log = argv[++i];
     else if (!strcmp(argv[i], "--pulse-log") && i + 1 < argc) pulse_log = argv[++i];
     else if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--remove-logs")) remove_logs = 1;
     else if (!strncmp(argv[i], "__", 2)) continue; /* roslaunch appends __name:= and __log:= */
     else if (argv[i][0] != '-' && !elf) elf = argv[i];
     else {
       fprintf(stderr, "usage: %s (--script FILE --duration S | --pty LINK [--duration S]) "
-                      "[--uart-log FILE] [--pulse-log FILE] [fw.elf]\n", argv[0]);
+                      "[--uart-log FILE] [--pulse-log FILE] [--remove-logs] [fw.elf]\n", argv[0]);
       return 2;
     }
   }
@@ -291,6 +294,10 @@ int main(int argc, char** argv) {
          (unsigned long long)g_sleep_cycles, g_pulses, next_input, n_input);
   if (g_uart_log) fclose(g_uart_log);
   if (g_pulse_log) fclose(g_pulse_log);
+  if (remove_logs) {
+    if (uart_log && *uart_log) unlink(uart_log);
+    if (pulse_log && *pulse_log) unlink(pulse_log);
+  }
   free(input);
   return rc;
 }

@@ -5,8 +5,10 @@
   <arg name="joints_from_pulses" default="true"
        doc="true: joint_states come from the simulated servo pulses (servo_pulse_follower), so the head in TF moves as the servos would; false: from the firmware's state reports, as on the robot"/>
   <arg name="pulse_log" default="/tmp/iana_pan_tilt_pulses_$(anon sim)" doc="file for the simulated servo pulses"/>
+  <arg name="keep_pulse_log" default="false" doc="keep the pulse log after shutdown (it grows ~2.5 kB/s)"/>
+  <arg name="_log_cleanup" value="$(eval '' if keep_pulse_log else '--remove-logs')"/>
   <node pkg="iana_camera_pan_tilt" type="pan_tilt_sim" name="pan_tilt_firmware_sim" output="log" required="true"
-        args="--pty $(arg pty) --pulse-log '$(arg pulse_log)'"/>
+        args="--pty $(arg pty) --pulse-log '$(arg pulse_log)' $(arg _log_cleanup)"/>
   <include file="$(find iana_camera_pan_tilt)/launch/arduino_controller.launch">
     <arg name="serial_port" value="$(arg pty)"/>
     <arg name="publish_joint_states" value="$(eval not joints_from_pulses)"/>
