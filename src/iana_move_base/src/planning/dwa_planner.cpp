@@ -41,7 +41,9 @@ bool DwaPlanner::Simulate(const CostGrid& costmap, const Pose2& pose, const Velo
   int mx, my;
   if (!g.WorldToMap(p.x, p.y, &mx, &my)) return false;
   // Starting inside the inscribed zone (someone stepped up to the robot) must not freeze it: then the arc
-  // may cross inscribed cells, but never lethal ones.
+  // may cross inscribed cells, but never lethal ones, and it must end outside the zone. Turning in place is
+  // always allowed (it cannot bring a round robot closer to anything). Without the end condition the robot
+  // could creep, cycle after cycle, from the edge of the zone into contact.
   const bool escaping = costmap.At(mx, my) >= kInscribed;
   for (int i = 0; i < steps; ++i) {
     // Exact arc integration, so that long steps do not cut corners.
@@ -59,6 +61,10 @@ bool DwaPlanner::Simulate(const CostGrid& costmap, const Pose2& pose, const Velo
     const uint8_t c = costmap.At(mx, my);
     if (c == kLethal || c == kUnknown || (c == kInscribed && !escaping)) return false;
     *max_cost = std::max(*max_cost, static_cast<int>(c));
+  }
+  if (escaping && std::fabs(vel.v) > 1e-6) {
+    g.WorldToMap(p.x, p.y, &mx, &my);
+    if (costmap.At(mx, my) >= kInscribed) return false;
   }
   return true;
 }

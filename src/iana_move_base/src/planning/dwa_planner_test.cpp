@@ -131,6 +131,26 @@ TEST(DwaPlanner, FromStandstillFacingAWallItTurnsInPlace) {
   EXPECT_GE(r.cmd.w, c.min_in_place_vel_theta);  // towards the path on the left
 }
 
+TEST(DwaPlanner, InsideTheInscribedZoneItNeverCreepsCloser) {
+  Scene scene;
+  for (int k = -20; k <= 20; ++k) scene.Add(0.20, 0.05 * k);  // wall 0.2 m ahead: the robot is already too close
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  // The plan runs straight through the wall: following it would mean contact.
+  const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, {0.0, 0.0}, StraightPlan({0, 0}, {1.8, 0.0}), 0.0);
+  if (r.ok && r.cmd.v > 0.0) {
+    std::vector<Pose2> traj;
+    int c = 0;
+    dwa.Simulate(scene.grid, {0, 0, 0}, r.cmd, &traj, &c);
+    EXPECT_LT(traj.back().x, 0.0 + 1e-9) << "moved towards the wall";
+  }
+  // Turning in place stays possible, so the robot can face away and leave.
+  std::vector<Pose2> traj;
+  int c = 0;
+  EXPECT_TRUE(dwa.Simulate(scene.grid, {0, 0, 0}, {0.0, 0.5}, &traj, &c));
+  EXPECT_FALSE(dwa.Simulate(scene.grid, {0, 0, 0}, {0.02, 0.0}, &traj, &c));  // creeping forward: refused
+}
+
 TEST(DwaPlanner, RespectsTheDynamicWindow) {
   Scene scene;
   scene.Finish();
