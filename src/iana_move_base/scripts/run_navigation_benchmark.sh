@@ -6,7 +6,8 @@ WORLD=$1; GOALS=$2; PORT=$3; OUT=$4; shift 4
 export ROS_MASTER_URI=http://localhost:$PORT ROS_HOSTNAME=localhost
 roscore -p "$PORT" >/dev/null 2>&1 &
 CORE=$!
-sleep 3
+# Under load roscore can take seconds; a roslaunch started before it answers would start a second master.
+for _ in $(seq 60); do rosparam get /run_id >/dev/null 2>&1 && break; sleep 1; done
 roslaunch iana_move_base sim_navigation.launch world:="$WORLD" "$@" >"${OUT%.json}.launch.log" 2>&1 &
 LAUNCH=$!
 trap 'kill $LAUNCH 2>/dev/null; sleep 3; kill $CORE 2>/dev/null' EXIT
