@@ -1,0 +1,187 @@
+"""An RPLidar A1 on a pseudo-terminal: answers GET_INFO, GET_HEALTH, SCAN/FORCE_SCAN, STOP, RESET byte for
+byte and streams 5-byte nodes at about 2000 samples/s, ranges ray cast in an iana_sim world. Faults: garbage
+bytes, a stalled motor, a protection stop (health error until RESET), a disconnect. ROS-free.
+
+A pty has no modem lines, so the host's DTR (motor on/off on the real USB adapter) cannot reach the
+emulator; the emulated motor runs unless a stall is injected."""
+import math
+import os
+import pty
+import random
+import threading
+import time
+import tty
+
+import numpy as np
+from iana_sim.lidar import Lidar, LidarConfig
+from iana_sim.world_loader import load_world
+from iana_sim.world_state import WorldState
+
+from iana_rplidar import protocol as p
+
+SAMPLE_PERIOD = 1.0 / 2000.0   # s, A1 standard scan sample rate (older units: 2 kHz)
+WRITE_PERIOD = 0.01            # s, nodes are written in chunks this often
+
+
+class RplidarEmulator:
+    def __init__(self, link_path, world='test_room', pose=None, rate_hz=5.5, seed=0, noise_fraction=0.005):
+        self.link_path = link_path
+        self.rng = random.Random(seed)
+        self.nprng = np.random.default_rng(seed)
+        self.rate_hz = rate_hz
+        self.noise_fraction = noise_fraction
+        w = load_world(world)
+        self.state = WorldState(w)
+        self.pose = pose if pose is not None else tuple(w.start)
+        self.lidar = Lidar(LidarConfig(num_beams=3600, range_max=12.0, dead_angle_width=0.0))
+        self.info = p.DeviceInfo(model=0x18, firmware_minor=29, firmware_major=1, hardware=7,
+                                 serial=bytes(range(16)))
+        self.health = p.Health()
+        self.scanning = False
+        self.stalled = False
+        self._garbage = 0
+        self._offline_until = 0.0
+        self.requests = []
+        self.parser = p.RequestParser()
+        self.angle = 0.0
+        self._ranges = None
+        self._lock = threading.Lock()
+        self._master = self._slave = None
+        self._running = False
+
+    def truth(self):
+        """True ranges [m] indexed by lidar angle in tenths of a degree (0 = no return within range)."""
+        x, y, yaw = self.pose
+        r = self.lidar.true_ranges(self.state, x, y, yaw)   # by laser-frame angle -pi + k * 0.1 deg
+        tenth = np.arange(3600)
+        ros_angle = math.pi - np.radians(tenth / 10.0)       # rplidar_ros: ROS angle = pi - lidar angle
+        k = np.round((ros_angle + math.pi) / self.lidar.angle_increment).astype(int) % 3600
+        out = r[k]
+        out[out >= 12.0] = 0.0
+        return out
+
+    # ------------------------------------------------------------ faults
+    def inject_garbage(self, n):
+        with self._lock:
+            self._garbage += int(n)
+
+    def stall(self, on=True):
+        self.stalled = bool(on)
+
+    def protection_stop(self):
+        """Health goes to error and scanning stops until the host sends RESET."""
+        self.health = p.Health(p.HEALTH_ERROR, 0x8001)
+        self.scanning = False
+
+    def disconnect(self, seconds):
+        with self._lock:
+            self._offline_until = time.monotonic() + float(seconds)
+
+    # ------------------------------------------------------------ protocol
+    def handle_request(self, cmd, payload):
+        self.requests.append(cmd)
+        out = b''
+        if cmd == p.CMD_STOP:
+            self.scanning = False
+        elif cmd == p.CMD_RESET:
+            self.scanning = False
+            self.health = p.Health()
+            out = b'RP LIDAR System.\r\nFirmware Ver 1.29 - rc9, HW Ver 7\r\nModel: 18\r\n'   # boot banner
+        elif cmd == p.CMD_GET_INFO:
+            out = p.INFO_DESCRIPTOR.encode() + self.info.encode()
+        elif cmd == p.CMD_GET_HEALTH:
+            out = p.HEALTH_DESCRIPTOR.encode() + self.health.encode()
+        elif cmd in (p.CMD_SCAN, p.CMD_FORCE_SCAN) and self.health.status != p.HEALTH_ERROR:
+            out = p.SCAN_DESCRIPTOR.encode()
+            self.scanning = True
+        return out
+
+    def nodes_for(self, dt):
+        """Bytes of the nodes measured during dt seconds of rotation."""
+        if not self.scanning or self.stalled:
+            return b''
+        if self._ranges is None:
+            self._ranges = self.truth()
+        out = bytearray()
+        step = 360.0 * self.rate_hz * SAMPLE_PERIOD
+        for _ in range(int(round(dt / SAMPLE_PERIOD))):
+            a = self.angle + self.rng.uniform(-0.05, 0.05) * step
+            a %= 360.0
+            r = float(self._ranges[int(a * 10.0) % 3600])
+            if r > 0.0 and r >= 0.15:
+                d = r * 1000.0 * (1.0 + self.nprng.normal(0.0, self.noise_fraction))
+                q = 47
+            else:
+                d, q = 0.0, 0
+            # the start flag marks the first sample after the angle wrapped through 0
+            out += p.Node(self.angle < step, q, a, d).encode()
+            self.angle = (self.angle + step) % 360.0
+        with self._lock:
+            if self._garbage:
+                junk = bytes(self.rng.randrange(256) for _ in range(self._garbage))
+                self._garbage = 0
+                out[len(out) // 2:len(out) // 2] = junk
+        return bytes(out)
+
+    # ------------------------------------------------------------ pty loop
+    def _open(self):
+        self._master, self._slave = pty.openpty()
+        tty.setraw(self._slave)
+        os.set_blocking(self._master, False)
+        tmp = self.link_path + '.tmp'
+        if os.path.lexists(tmp):
+            os.unlink(tmp)
+        os.symlink(os.ttyname(self._slave), tmp)
+        os.replace(tmp, self.link_path)
+        self.parser = p.RequestParser()
+
+    def _close(self):
+        if os.path.lexists(self.link_path):
+            os.unlink(self.link_path)
+        for fd in (self._master, self._slave):
+            if fd is not None:
+                os.close(fd)
+        self._master = self._slave = None
+        self.scanning = False
+
+    def start(self):
+        self._open()
+        self._running = True
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def stop(self):
+        self._running = False
+        self._thread.join(2.0)
+        self._close()
+
+    def _run(self):
+        next_t = time.monotonic()
+        while self._running:
+            now = time.monotonic()
+            if now < next_t:
+                time.sleep(next_t - now)
+            next_t += WRITE_PERIOD
+            if next_t < time.monotonic() - 1.0:
+                next_t = time.monotonic()
+            with self._lock:
+                offline = time.monotonic() < self._offline_until
+            if offline:
+                if self._master is not None:
+                    self._close()
+                continue
+            if self._master is None:
+                self._open()
+            out = b''
+            try:
+                data = os.read(self._master, 4096)
+            except (BlockingIOError, OSError):
+                data = b''
+            for cmd, payload in self.parser.feed(data):
+                out += self.handle_request(cmd, payload)
+            out += self.nodes_for(WRITE_PERIOD)
+            if out:
+                try:
+                    os.write(self._master, out)
+                except (BlockingIOError, OSError):
+                    pass

@@ -1,0 +1,43 @@
+"""ROS wrapper of the RPLidar emulator: the pty device and fault injection."""
+import rospy
+from std_msgs.msg import String
+
+from iana_rplidar.emulator import RplidarEmulator
+
+
+class EmulatorNode:
+    def __init__(self):
+        pose = rospy.get_param('~pose', [])
+        self.emu = RplidarEmulator(rospy.get_param('~device_link', '/tmp/iana_rplidar'),
+                                   world=rospy.get_param('~world', 'test_room'),
+                                   pose=tuple(pose) if len(pose) == 3 else None,
+                                   rate_hz=rospy.get_param('~rate', 5.5), seed=rospy.get_param('~seed', 0),
+                                   noise_fraction=rospy.get_param('~noise_fraction', 0.005))
+        rospy.Subscriber('rplidar_emulator/fault', String, self.on_fault, queue_size=10)
+        self.emu.start()
+        rospy.on_shutdown(self.emu.stop)
+
+    def on_fault(self, msg):
+        """'garbage N' | 'stall 1|0' | 'protection_stop 0' | 'disconnect SECONDS'"""
+        try:
+            kind, value = msg.data.split()
+            if kind == 'garbage':
+                self.emu.inject_garbage(int(value))
+            elif kind == 'stall':
+                self.emu.stall(bool(int(value)))
+            elif kind == 'protection_stop':
+                self.emu.protection_stop()
+            elif kind == 'disconnect':
+                self.emu.disconnect(float(value))
+            else:
+                raise ValueError('unknown fault')
+        except ValueError as e:
+            rospy.logerr("bad fault '%s' (%s); expected e.g. 'garbage 30', 'stall 1', 'disconnect 2.0'", msg.data, e)
+            return
+        rospy.loginfo('injecting fault: %s', msg.data)
+
+
+def main():
+    rospy.init_node('rplidar_emulator')
+    EmulatorNode()
+    rospy.spin()
