@@ -5,6 +5,10 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
+catkin_install_python(PROGRAMS nodes/random_explorer_node nodes/frontier_explorer_node
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   # Random explorer transitions, frontier detection/clustering, selection, blacklist, coverage: no roscore.
   catkin_run_tests_target("pytest" "unit" "pytest-unit.xml"

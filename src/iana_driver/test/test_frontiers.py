@@ -198,3 +198,12 @@ def test_coverage_against_ground_truth():
     assert coverage(truth, truth, (1.0, 1.5)) == 1.0
     shifted = Grid(truth.data.copy(), RES, origin_x=-1.0)        # same map 1 m off: part outside
     assert coverage(truth, shifted, (1.0, 1.5)) < 1.0
+
+
+def test_reached_goal_whose_frontier_stays_is_not_revisited():
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2))
+    g, pose = open_room(), (1.0, 1.5, 0.0)
+    goal = ex.update(g, pose, 0.0).goal
+    ex.goal_reached()
+    dec = ex.update(g, goal + (0.0,), 1.0)     # the frontier is still there (glass)
+    assert dec.kind == COMPLETE

@@ -46,6 +46,14 @@ class FrontierExplorerConfig:
             raise ValueError("max_random_fallbacks must be >= 0")
 
 
+class _Union:
+    def __init__(self, *lists):
+        self.lists = lists
+
+    def contains(self, xy):
+        return any(b.contains(xy) for b in self.lists)
+
+
 @dataclass
 class Decision:
     kind: str
@@ -59,7 +67,8 @@ class FrontierExplorer:
         config.validate()
         self.cfg = config
         self.rng = rng or random.Random()
-        self.blacklist = Blacklist(config.blacklist_radius)
+        self.blacklist = Blacklist(config.blacklist_radius)   # failed goals, forgotten after a random drive
+        self.visited = Blacklist(config.blacklist_radius)     # reached goals whose frontier stayed (glass)
         self.goal = None
         self._best_distance = None      # m, closest the robot came to the current goal
         self._progress_time = None
@@ -75,6 +84,10 @@ class FrontierExplorer:
         self.goal = None
 
     def goal_reached(self):
+        # Yamauchi's rule: a reached frontier that is still a frontier (behind glass, out of range) is not
+        # visited again, or the explorer would shuttle to it for ever (thesis 3.8.3.3).
+        if self.goal is not None:
+            self.visited.add(self.goal)
         self.goal = None
         self.fallbacks = 0
 
@@ -100,10 +113,11 @@ class FrontierExplorer:
             return Decision(RANDOM, reason="the robot stands on unknown or occupied cells")
         if self.goal is not None and not self._check_progress(pose, now):
             self.goal_failed("no progress")
-        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal, self.blacklist, self.rng)
+        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal, _Union(self.blacklist, self.visited),
+                                 self.rng)
         if chosen is None:
             self.goal = None
-            if not frontiers:
+            if not [f for f in frontiers if not self.visited.contains(f.goal)]:
                 return Decision(COMPLETE, reason="no reachable frontier left", frontiers=frontiers)
             if self.fallbacks >= self.cfg.max_random_fallbacks:
                 return Decision(STUCK, reason="%d frontiers left, none reachable after %d random drives"
