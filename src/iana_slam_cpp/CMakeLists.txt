@@ -7,14 +7,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs iana_msgs map_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros)
+  geometry_msgs iana_msgs map_msgs nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(ZLIB REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES iana_slam_core
-  CATKIN_DEPENDS geometry_msgs iana_msgs map_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_ros
+  CATKIN_DEPENDS geometry_msgs iana_msgs map_msgs nav_msgs rosbag roscpp sensor_msgs std_srvs tf2 tf2_msgs tf2_ros
   DEPENDS EIGEN3 ZLIB)
 
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS})
@@ -34,8 +34,11 @@ add_library(iana_slam_core STATIC
 find_package(Threads REQUIRED)
 target_link_libraries(iana_slam_core ${ZLIB_LIBRARIES} Threads::Threads)
 
-add_executable(slam_offline src/tools/slam_offline_main.cpp)
-target_link_libraries(slam_offline iana_slam_core)
+# The runner also reads rosbags, so it (not the core) links rosbag and tf2.
+add_executable(slam_offline src/ros/msg_conversion.cpp src/tools/bag_scans.cpp src/tools/slam_offline_main.cpp)
+target_include_directories(slam_offline PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(slam_offline iana_slam_core ${catkin_LIBRARIES})
+add_dependencies(slam_offline ${catkin_EXPORTED_TARGETS})
 add_executable(slam_eval src/tools/slam_eval_main.cpp)
 target_link_libraries(slam_eval iana_slam_core)
 
@@ -58,6 +61,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${_t}_test test/unit/${_t}_test.cpp)
     target_link_libraries(${_t}_test iana_slam_core ${ZLIB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   endforeach()
+  catkin_add_gtest(bag_scans_test test/unit/bag_scans_test.cpp src/tools/bag_scans.cpp src/ros/msg_conversion.cpp)
+  target_include_directories(bag_scans_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(bag_scans_test iana_slam_core ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 endif()
 
 if(CATKIN_ENABLE_TESTING)

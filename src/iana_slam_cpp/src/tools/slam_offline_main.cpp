@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bag_scans.h"
 #include "iana_slam_cpp/io/carmen_log.h"
 #include "iana_slam_cpp/slam/map_io.h"
 #include "iana_slam_cpp/slam/slam_system.h"
@@ -19,8 +20,10 @@ namespace {
 
 void Usage() {
   std::fprintf(stderr,
-               "usage: slam_offline --log FILE[.gz] [--trajectory OUT.txt] [--map OUT_PREFIX] [--quiet]\n"
-               "  FILE: CARMEN log with FLASER or ROBOTLASER1 lines (gzip or plain)\n");
+               "usage: slam_offline --log FILE [--trajectory OUT.txt] [--map OUT_PREFIX] [--quiet]\n"
+               "                    [--scan-topic scan] [--odom-frame odom] [--base-frame base_footprint]\n"
+               "  FILE: CARMEN log with FLASER or ROBOTLASER1 lines (gzip or plain), or a ROS 1 .bag\n"
+               "        with sensor_msgs/LaserScan and odometry in /tf\n");
 }
 
 void Progress(size_t done, size_t total) {
@@ -34,7 +37,7 @@ void Progress(size_t done, size_t total) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string log, trajectory, map_prefix;
+  std::string log, trajectory, map_prefix, scan_topic = "scan", odom_frame = "odom", base_frame = "base_footprint";
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -42,6 +45,9 @@ int main(int argc, char** argv) {
     else if (a == "--trajectory" && i + 1 < argc) trajectory = argv[++i];
     else if (a == "--map" && i + 1 < argc) map_prefix = argv[++i];
     else if (a == "--quiet") quiet = true;
+    else if (a == "--scan-topic" && i + 1 < argc) scan_topic = argv[++i];
+    else if (a == "--odom-frame" && i + 1 < argc) odom_frame = argv[++i];
+    else if (a == "--base-frame" && i + 1 < argc) base_frame = argv[++i];
     else {
       Usage();
       return 2;
@@ -55,13 +61,22 @@ int main(int argc, char** argv) {
   std::vector<LaserRecord> records;
   iana_slam_cpp::io::CarmenLogStats log_stats;
   std::string error;
-  if (!iana_slam_cpp::io::ReadCarmenLog(log, [&](const LaserRecord& r) { records.push_back(r); }, &log_stats,
-                                        &error)) {
+  const bool is_bag = log.size() > 4 && log.compare(log.size() - 4, 4, ".bag") == 0;
+  if (is_bag) {
+    size_t skipped = 0;
+    if (!iana_slam_cpp::tools::ReadBagScans(log, scan_topic, odom_frame, base_frame, &records, &skipped, &error)) {
+      std::fprintf(stderr, "slam_offline: %s\n", error.c_str());
+      return 1;
+    }
+    if (skipped > 0) std::fprintf(stderr, "slam_offline: %zu scans had no TF %s -> %s and were skipped\n", skipped,
+                                  odom_frame.c_str(), base_frame.c_str());
+  } else if (!iana_slam_cpp::io::ReadCarmenLog(log, [&](const LaserRecord& r) { records.push_back(r); }, &log_stats,
+                                               &error)) {
     std::fprintf(stderr, "slam_offline: %s\n", error.c_str());
     return 1;
   }
   if (records.empty()) {
-    std::fprintf(stderr, "slam_offline: %s has no FLASER/ROBOTLASER1 messages\n", log.c_str());
+    std::fprintf(stderr, "slam_offline: %s has no usable laser scans\n", log.c_str());
     return 1;
   }
   if (log_stats.malformed > 0) {
