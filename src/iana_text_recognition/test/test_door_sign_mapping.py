@@ -36,6 +36,8 @@ def test_ray_hits_the_wall_face():
     x, y, distance = hit
     assert x == pytest.approx(5.0) and 3.9 < y <= 4.01 and distance == pytest.approx(y - 2.0)
     assert cast_to_wall(grid, (5.0, 2.0), (0.0, 1.0), GeometryConfig(max_range=1.0)) is None
+    # A camera inside a wall cell (a wrong pose) places nothing instead of the wall it stands in.
+    assert cast_to_wall(grid, (5.0, 4.01), (0.0, -1.0), GeometryConfig()) is None
 
 
 def test_wall_normal_points_to_the_camera():

@@ -100,6 +100,8 @@ def cast_to_wall(grid: GridMap, origin_xy: Tuple[float, float], direction_xy: Tu
         if value is None:
             return None
         if value >= config.occupied_threshold:
+            if t == 0.0:
+                return None  # the camera stands in a wall cell: pose or map is wrong, no place to trust
             back = max(0.0, t - step / 2.0)
             return origin_xy[0] + dx * back, origin_xy[1] + dy * back, back
         t += step
