@@ -18,4 +18,9 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>iana_sim</test_depend>
+  <test_depend>iana_slam_cpp</test_depend>
+  <test_depend>iana_collision_detector</test_depend>
+  <test_depend>iana_start_up</test_depend>
+  <test_depend>nav_msgs</test_depend>
 </package>

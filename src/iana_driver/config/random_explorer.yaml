@@ -16,3 +16,5 @@ slow_down_angle: 0.5236          # rad (30 deg): va() switches to min_angular_ve
 min_turn_angle: 0.5236           # rad (30 deg): random turn drawn from [min, max] (thesis code)
 max_turn_angle: 3.1416           # rad (180 deg)
 halt_abort_time: 5.0             # s with a dropped wheel before the goal is aborted as STUCK
+escape_ahead_threshold: 0.35     # m: boxed in after a full turn -> creep with this threshold (0.18 m body + 0.17 m)
+escape_distance: 0.5             # m crept before the normal threshold applies again

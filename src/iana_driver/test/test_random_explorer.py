@@ -136,3 +136,31 @@ def test_bad_config_is_rejected():
         RandomExplorer(RandomExplorerConfig(collision_ahead_threshold=3.0))
     with pytest.raises(ValueError):
         RandomExplorer(RandomExplorerConfig(max_linear_velocity=float("nan")))
+
+
+def test_boxed_in_robot_creeps_out_after_a_full_turn():
+    e = make(6)
+    e.set_min_distance(0.5)               # every direction: below 0.8 m, above the 0.35 m escape threshold
+    turned = 0.0
+    for _ in range(5000):
+        v, w = e.step(DT)
+        turned += abs(w) * DT
+        if v > 0:
+            break
+    assert v == pytest.approx(0.2 * DT)   # creeping, ramping toward min speed
+    assert turned >= 2 * math.pi
+    for _ in range(100):
+        v, _ = e.step(DT)
+        assert v <= e.cfg.min_linear_velocity + 1e-9
+        if e.state != FORWARD:
+            break
+    assert e.state == ROTATE              # escape distance used up: the normal threshold applies again
+    assert e.escape_left == 0.0
+
+
+def test_escape_stops_at_the_escape_threshold():
+    e = make(6)
+    e.escape_left = 0.5
+    e.set_min_distance(0.3)
+    e.step(DT)
+    assert e.state == ROTATE

@@ -28,6 +28,11 @@ class RandomExplorerConfig:
     slow_down_angle: float = math.radians(30.0)  # rad: va() switches to min speed this close to the target
     min_turn_angle: float = math.pi / 6.0  # rad, random turn drawn from [min, max]
     max_turn_angle: float = math.pi        # rad
+    # Boxed in (every direction closer than collision_ahead_threshold, e.g. between a chair and two walls):
+    # after a full turn without a clear direction, creep out at min speed with this lower threshold for
+    # escape_distance. The thesis' machine would turn for ever there.
+    escape_ahead_threshold: float = 0.35   # m from the lidar: 0.18 m body + 0.17 m to stop
+    escape_distance: float = 0.5           # m
 
     def validate(self):
         values = [getattr(self, k) for k in self.__dataclass_fields__]
@@ -88,6 +93,8 @@ class RandomExplorer:
         self.turned = 0.0               # rad, signed, so far
         self.distance_traveled = 0.0    # m, from the commanded speed
         self.turns = 0                  # number of Rotate Random entries
+        self.blocked_rotation = 0.0     # rad turned since the last forward motion
+        self.escape_left = 0.0          # m still to creep with escape_ahead_threshold
 
     # --- inputs -------------------------------------------------------------------------------------------
     def set_min_distance(self, distance):
@@ -108,8 +115,9 @@ class RandomExplorer:
 
     # --- predicates of thesis 3.8.2.1.3 -----------------------------------------------------------------------
     def collision_imminent(self):
-        """ci(r)."""
-        return self.min_distance <= self.cfg.collision_ahead_threshold
+        """ci(r); with the lower threshold while escaping."""
+        limit = self.cfg.escape_ahead_threshold if self.escape_left > 0 else self.cfg.collision_ahead_threshold
+        return self.min_distance <= limit
 
     def collision(self):
         """c(r): any bumper, cliff or wheel-drop flag."""
@@ -141,16 +149,25 @@ class RandomExplorer:
                 self.v = 0.0
                 self._start_turn()
             else:
-                self.v = _ramp(self.v, forward_velocity(cfg, self.min_distance),
-                               cfg.linear_acceleration, cfg.linear_deceleration, dt)
+                target = forward_velocity(cfg, self.min_distance)
+                if self.escape_left > 0:
+                    target = min(cfg.min_linear_velocity, max(target, cfg.min_linear_velocity))
+                self.v = _ramp(self.v, target, cfg.linear_acceleration, cfg.linear_deceleration, dt)
                 self.w = 0.0
                 self.distance_traveled += self.v * dt
+                self.escape_left = max(0.0, self.escape_left - self.v * dt)
+                if self.v > 0:
+                    self.blocked_rotation = 0.0
                 return self.v, self.w
         # ROTATE
-        self.turned += yaw_change if yaw_change is not None and math.isfinite(yaw_change) else self.w * dt
+        turn = yaw_change if yaw_change is not None and math.isfinite(yaw_change) else self.w * dt
+        self.turned += turn
+        self.blocked_rotation += abs(turn)
         remaining = self.turn_target - self.turned
         if remaining * math.copysign(1.0, self.turn_target) <= 0.0:
             self.w = 0.0
+            if self.blocked_rotation >= 2.0 * math.pi and self.escape_left == 0.0 and not self.collision():
+                self.escape_left = cfg.escape_distance
             if self.collision() or self.collision_imminent():
                 self._start_turn()
             else:

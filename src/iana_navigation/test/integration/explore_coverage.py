@@ -99,7 +99,7 @@ def main():
         Run().explore(rospy.get_param("~strategy", "frontier"), rospy.get_param("~time_allowance", 600.0),
                       rospy.get_param("~sample_period", 5.0))
         return
-    rostest.rosrun("iana_driver", "explore_test_room", ExploreTestRoom)
+    rostest.rosrun("iana_navigation", "explore_test_room", ExploreTestRoom)
 
 
 if __name__ == "__main__":
