@@ -6,9 +6,9 @@ find_package(catkin REQUIRED COMPONENTS rospy)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS nodes/rplidar_node nodes/rplidar_emulator
+catkin_install_python(PROGRAMS nodes/rplidar_node nodes/rplidar_emulator scripts/measure_driver_cpu scripts/benchmark_scan_core
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch udev DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
