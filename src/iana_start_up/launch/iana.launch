@@ -1,9 +1,18 @@
 <launch>
-  <!-- IANA itself, the same on the simulator and on the robot: collision look-ahead, navigation,
+  <!-- IANA itself, the same on the simulator and on the robot: SLAM, collision look-ahead, navigation,
        task controller, speech, person detection, door-sign reading and the web interface. -->
   <arg name="ui" default="true"/>
   <arg name="ui_port" default="8080"/>
   <arg name="mute" default="false"/>
+  <arg name="sim" default="true" doc="passed to nodes that set use_sim_time themselves"/>
+  <arg name="slam_mode" default="mapping"/>
+  <arg name="map_file" default=""/>
+
+  <include file="$(find iana_slam_cpp)/launch/slam.launch">
+    <arg name="use_sim_time" value="$(arg sim)"/>
+    <arg name="mode" value="$(arg slam_mode)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
+  </include>
 
   <include file="$(find iana_collision_detector)/launch/collision_detector.launch"/>
   <include file="$(find iana_move_base)/launch/move_base.launch"/>

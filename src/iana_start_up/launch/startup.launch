@@ -8,6 +8,8 @@
   <arg name="ui_port" default="8080" doc="TCP port of the web interface (bound to 127.0.0.1)"/>
   <arg name="pan_tilt_driver" default="arduino" doc="sim:=false only: arduino (the Uno on /dev/arduino) or firmware_sim (the real firmware in simavr, hardware in the loop)"/>
   <arg name="mute" default="false" doc="true: speech is written to WAV files instead of being played"/>
+  <arg name="slam_mode" default="mapping" doc="mapping: build a new map; localization: track the pose in map_file without changing it"/>
+  <arg name="map_file" default="" doc="map_server YAML to localize on (slam_mode:=localization)"/>
 
   <param name="use_sim_time" value="$(arg sim)"/>
 
@@ -27,6 +29,9 @@
     <arg name="ui" value="$(arg ui)"/>
     <arg name="ui_port" value="$(arg ui_port)"/>
     <arg name="mute" value="$(arg mute)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="slam_mode" value="$(arg slam_mode)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find iana_start_up)/rviz/iana.rviz"/>

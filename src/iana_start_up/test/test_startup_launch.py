@@ -28,7 +28,7 @@ def _node_names(master_uri):
 
 
 # The nodes IANA runs on top of either the simulator or the hardware (iana.launch).
-IANA_NODES = {'/robot_state_publisher', '/collision_detector', '/move_base', '/controller_node',
+IANA_NODES = {'/robot_state_publisher', '/slam_node', '/collision_detector', '/move_base', '/controller_node',
               '/speech_node', '/person_detection', '/person_data', '/text_recognition',
               '/door_sign_mapper', '/face_tracker'}
 CASES = {
