@@ -18,3 +18,4 @@ max_turn_angle: 3.1416           # rad (180 deg)
 halt_abort_time: 5.0             # s with a dropped wheel before the goal is aborted as STUCK
 escape_ahead_threshold: 0.35     # m: boxed in after a full turn -> creep with this threshold (0.18 m body + 0.17 m)
 escape_distance: 0.5             # m crept before the normal threshold applies again
+back_off_distance: 0.05          # m reversed at min speed when a bumper is pressed (turning keeps it pressed)

@@ -3,7 +3,7 @@ import random
 
 import pytest
 
-from iana_driver.random_explorer import (FORWARD, HALTED, ROTATE, RandomExplorer, RandomExplorerConfig,
+from iana_driver.random_explorer import (BACK_OFF, FORWARD, HALTED, ROTATE, RandomExplorer, RandomExplorerConfig,
                                          angular_velocity, forward_velocity)
 
 DT = 0.1
@@ -45,7 +45,7 @@ def test_forward_ramps_up_with_linear_acceleration():
     assert v == pytest.approx(e.cfg.min_linear_velocity)
 
 
-@pytest.mark.parametrize("event", ["ahead", "bumper", "cliff"])
+@pytest.mark.parametrize("event", ["ahead", "cliff"])
 def test_each_event_stops_and_starts_a_turn(event):
     e = make()
     for _ in range(30):
@@ -164,3 +164,39 @@ def test_escape_stops_at_the_escape_threshold():
     e.set_min_distance(0.3)
     e.step(DT)
     assert e.state == ROTATE
+
+
+def test_bumper_reverses_a_little_then_turns():
+    e = make()
+    for _ in range(30):
+        e.step(DT)
+    e.set_bumper(1, True)
+    v, w = e.step(DT)
+    assert e.state == BACK_OFF and v == -e.cfg.min_linear_velocity and w == 0.0
+    reversed_m = -v * DT
+    for _ in range(100):
+        v, w = e.step(DT)
+        if e.state != BACK_OFF:
+            break
+        reversed_m += -v * DT
+    assert e.state == ROTATE and v == 0.0 and w != 0.0
+    assert reversed_m == pytest.approx(e.cfg.back_off_distance, abs=e.cfg.min_linear_velocity * DT + 1e-9)
+
+
+def test_bumper_still_pressed_after_the_turn_reverses_again():
+    e = make(8)
+    e.set_bumper(0, True)
+    for _ in range(100):
+        e.step(DT)
+        if e.state == ROTATE:
+            break
+    e.step(DT, yaw_change=e.turn_target)
+    assert e.state == BACK_OFF
+
+
+def test_no_reversing_over_a_cliff():
+    e = make()
+    e.set_bumper(0, True)
+    e.set_cliff(1, True)
+    v, _ = e.step(DT)
+    assert v == 0.0 and e.state == ROTATE

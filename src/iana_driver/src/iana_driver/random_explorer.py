@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 FORWARD = "forward"
 ROTATE = "rotate"
+BACK_OFF = "back_off"  # a bumper is pressed: reverse a little first, turning in place keeps it pressed
 HALTED = "halted"     # a wheel dropped: no motion until both wheels are back on the floor
 
 
@@ -33,6 +34,9 @@ class RandomExplorerConfig:
     # escape_distance. The thesis' machine would turn for ever there.
     escape_ahead_threshold: float = 0.35   # m from the lidar: 0.18 m body + 0.17 m to stop
     escape_distance: float = 0.5           # m
+    # A pressed bumper stays pressed while a round robot turns against the wall (seen in the simulator),
+    # so the robot first reverses this far at min_linear_velocity (past the bumper's 1 cm release gap).
+    back_off_distance: float = 0.05        # m
 
     def validate(self):
         values = [getattr(self, k) for k in self.__dataclass_fields__]
@@ -95,6 +99,7 @@ class RandomExplorer:
         self.turns = 0                  # number of Rotate Random entries
         self.blocked_rotation = 0.0     # rad turned since the last forward motion
         self.escape_left = 0.0          # m still to creep with escape_ahead_threshold
+        self.back_off_left = 0.0        # m still to reverse
 
     # --- inputs -------------------------------------------------------------------------------------------
     def set_min_distance(self, distance):
@@ -143,7 +148,18 @@ class RandomExplorer:
             return self.v, self.w
         if self.state == HALTED:
             self._start_turn()
+        if self.state == BACK_OFF:
+            if self.back_off_left > 0.0 and not self.cliffs:
+                self.v, self.w = -cfg.min_linear_velocity, 0.0
+                self.back_off_left -= cfg.min_linear_velocity * dt
+                return self.v, self.w
+            self.v = 0.0
+            self._start_turn()
         if self.state == FORWARD:
+            if self.bumpers and not self.cliffs:
+                self.v = 0.0
+                self.state, self.back_off_left = BACK_OFF, cfg.back_off_distance
+                return self.step(dt, yaw_change)
             if self.collision() or self.collision_imminent():
                 # Stop at once (the brake, not the ramp): the bumper already touched or the cliff is here.
                 self.v = 0.0
@@ -168,7 +184,9 @@ class RandomExplorer:
             self.w = 0.0
             if self.blocked_rotation >= 2.0 * math.pi and self.escape_left == 0.0 and not self.collision():
                 self.escape_left = cfg.escape_distance
-            if self.collision() or self.collision_imminent():
+            if self.bumpers and not self.cliffs:
+                self.state, self.back_off_left = BACK_OFF, cfg.back_off_distance
+            elif self.collision() or self.collision_imminent():
                 self._start_turn()
             else:
                 self.state = FORWARD
