@@ -27,7 +27,7 @@ else()
   add_custom_target(pan_tilt_firmware)
 endif()
 
-catkin_install_python(PROGRAMS nodes/arduino_controller nodes/face_tracker nodes/simulated_head nodes/servo_pulse_follower scripts/benchmark_firmware.py scripts/benchmark_tracker_latency.py
+catkin_install_python(PROGRAMS nodes/arduino_controller nodes/face_tracker_node nodes/simulated_head nodes/servo_pulse_follower scripts/benchmark_firmware.py scripts/benchmark_tracker_latency.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -6,7 +6,7 @@
     <rosparam command="load" file="$(find iana_person_detection)/config/person_data.yaml"/>
     <param name="database_path" value="$(arg database_path)"/>
   </node>
-  <node pkg="iana_person_detection" type="person_detection" name="person_detection" output="screen">
+  <node pkg="iana_person_detection" type="person_detection_node" name="person_detection" output="screen">
     <rosparam command="load" file="$(find iana_person_detection)/config/person_detection.yaml"/>
     <param name="detector" value="$(arg detector)"/>
   </node>
