@@ -12,6 +12,7 @@
   <build_depend>rospy</build_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>iana_sim</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>

@@ -5,3 +5,4 @@ pose: []                        # [x m, y m, yaw rad] of base_footprint; empty =
 rate: 5.5                       # Hz, revolutions per second (A1 typical 5.5)
 seed: 0                         # noise and jitter seed
 noise_fraction: 0.005           # range noise, 1 sigma as a fraction of the range
+follow_pose_topic: ''           # PoseStamped relative to the world start (kobuki_emulator/ground_truth/pose); '' = fixed pose

@@ -86,3 +86,17 @@ def test_silent_device_raises(tmp_path):
             return b''
     with pytest.raises(LidarError):
         RplidarDriver(Silent(), response_timeout=0.2).start()
+
+
+def test_ranges_follow_the_pose_from_the_next_revolution(tmp_path):
+    emu = RplidarEmulator(str(tmp_path / 'l'), world='test_room')
+    emu.scanning = True
+    before = emu.truth()
+    emu.nodes_for(0.05)
+    emu.set_pose_from_start(0.5, 0.0, 0.0)
+    mid = emu._ranges
+    assert np.array_equal(mid, before)             # still the old revolution
+    emu.nodes_for(1.0 / emu.rate_hz)               # wraps through 0 degrees
+    after = emu._ranges
+    assert not np.array_equal(after, before)
+    assert np.array_equal(after, emu.truth())

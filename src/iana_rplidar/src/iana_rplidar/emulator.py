@@ -32,7 +32,9 @@ class RplidarEmulator:
         self.noise_fraction = noise_fraction
         w = load_world(world)
         self.state = WorldState(w)
-        self.pose = pose if pose is not None else tuple(w.start)
+        self.start_pose = tuple(w.start)
+        self.pose = pose if pose is not None else self.start_pose
+        self._pose_changed = False
         self.lidar = Lidar(LidarConfig(num_beams=3600, range_max=12.0, dead_angle_width=0.0))
         self.info = p.DeviceInfo(model=0x18, firmware_minor=29, firmware_major=1, hardware=7,
                                  serial=bytes(range(16)))
@@ -59,6 +61,19 @@ class RplidarEmulator:
         out = r[k]
         out[out >= 12.0] = 0.0
         return out
+
+    def set_pose(self, x, y, yaw):
+        """New base_footprint pose in the world; the ranges follow from the next revolution on."""
+        with self._lock:
+            self.pose = (float(x), float(y), float(yaw))
+            self._pose_changed = True
+
+    def set_pose_from_start(self, dx, dy, dyaw):
+        """Pose given relative to the world's start pose (how an emulated base that starts at its odom
+        origin reports it)."""
+        x0, y0, a0 = self.start_pose
+        c, s = math.cos(a0), math.sin(a0)
+        self.set_pose(x0 + c * dx - s * dy, y0 + s * dx + c * dy, a0 + dyaw)
 
     # ------------------------------------------------------------ faults
     def inject_garbage(self, n):
@@ -105,6 +120,10 @@ class RplidarEmulator:
         out = bytearray()
         step = 360.0 * self.rate_hz * SAMPLE_PERIOD
         for _ in range(int(round(dt / SAMPLE_PERIOD))):
+            if self.angle < step and self._pose_changed:   # a new revolution sees the new pose
+                with self._lock:
+                    self._pose_changed = False
+                self._ranges = self.truth()
             a = self.angle + self.rng.uniform(-0.05, 0.05) * step
             a %= 360.0
             r = float(self._ranges[int(a * 10.0) % 3600])

@@ -1,5 +1,8 @@
-"""ROS wrapper of the RPLidar emulator: the pty device and fault injection."""
+"""ROS wrapper of the RPLidar emulator: the pty device, fault injection, optionally following a pose."""
+import math
+
 import rospy
+from geometry_msgs.msg import PoseStamped
 from std_msgs.msg import String
 
 from iana_rplidar.emulator import RplidarEmulator
@@ -14,8 +17,20 @@ class EmulatorNode:
                                    rate_hz=rospy.get_param('~rate', 5.5), seed=rospy.get_param('~seed', 0),
                                    noise_fraction=rospy.get_param('~noise_fraction', 0.005))
         rospy.Subscriber('rplidar_emulator/fault', String, self.on_fault, queue_size=10)
+        follow = rospy.get_param('~follow_pose_topic', '')
+        if follow:
+            # e.g. the Kobuki emulator's ground truth, relative to its start = the world's start pose
+            rospy.Subscriber(follow, PoseStamped, self.on_pose, queue_size=1)
         self.emu.start()
         rospy.on_shutdown(self.emu.stop)
+
+    def on_pose(self, msg):
+        q = msg.pose.orientation
+        yaw = 2.0 * math.atan2(q.z, q.w)
+        if not all(math.isfinite(v) for v in (msg.pose.position.x, msg.pose.position.y, yaw)):
+            rospy.logerr_throttle(5.0, 'non-finite pose on the followed topic: ignored')
+            return
+        self.emu.set_pose_from_start(msg.pose.position.x, msg.pose.position.y, yaw)
 
     def on_fault(self, msg):
         """'garbage N' | 'stall 1|0' | 'protection_stop 0' | 'disconnect SECONDS'"""
