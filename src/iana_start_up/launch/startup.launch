@@ -7,6 +7,9 @@
   <arg name="ui" default="true" doc="start the web interface on http://localhost:8080"/>
   <arg name="ui_port" default="8080" doc="TCP port of the web interface (bound to 127.0.0.1)"/>
   <arg name="pan_tilt_driver" default="arduino" doc="sim:=false only: arduino (the Uno on /dev/arduino) or firmware_sim (the real firmware in simavr, hardware in the loop)"/>
+  <arg name="kobuki_port" default="/dev/kobuki" doc="sim:=false only: serial device of the Kobuki base (udev rule in iana_kobuki/udev)"/>
+  <arg name="rplidar_port" default="/dev/rplidar" doc="sim:=false only: serial device of the RPLidar A1 (CP210x)"/>
+  <arg name="arduino_port" default="/dev/arduino" doc="sim:=false only: serial device of the pan/tilt Arduino Uno"/>
   <arg name="mute" default="false" doc="true: speech is written to WAV files instead of being played"/>
   <arg name="slam_mode" default="mapping" doc="mapping: build a new map; localization: track the pose in map_file without changing it"/>
   <arg name="map_file" default="" doc="map_server YAML to localize on (slam_mode:=localization)"/>
@@ -22,6 +25,9 @@
   </include>
   <include unless="$(arg sim)" file="$(find iana_start_up)/launch/hardware.launch">
     <arg name="pan_tilt_driver" value="$(arg pan_tilt_driver)"/>
+    <arg name="kobuki_port" value="$(arg kobuki_port)"/>
+    <arg name="rplidar_port" value="$(arg rplidar_port)"/>
+    <arg name="arduino_port" value="$(arg arduino_port)"/>
   </include>
 
   <!-- The same IANA on top of either. -->

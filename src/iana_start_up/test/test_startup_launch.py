@@ -32,8 +32,10 @@ IANA_NODES = {'/robot_state_publisher', '/slam_node', '/collision_detector', '/m
               '/speech_node', '/person_detection', '/person_data', '/text_recognition',
               '/door_sign_mapper', '/face_tracker'}
 CASES = {
-    # sim:=false on a machine without the robot: the Arduino driver runs and retries its device.
-    'hardware-args': (['sim:=false', 'ui:=false', 'mute:=true'], IANA_NODES | {'/arduino_controller'}),
+    # sim:=false on a machine without the robot: the drivers run and retry their devices.
+    'hardware-args': (['sim:=false', 'ui:=false', 'mute:=true', 'kobuki_port:=/nonexistent/kobuki',
+                       'rplidar_port:=/nonexistent/rplidar', 'arduino_port:=/nonexistent/arduino'],
+                      IANA_NODES | {'/arduino_controller', '/kobuki_node', '/rplidar_node'}),
     'defaults': (['mute:=true'], IANA_NODES | {'/simulator', '/user_io_node'}),
 }
 
