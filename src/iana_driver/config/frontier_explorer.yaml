@@ -20,3 +20,4 @@ selection:
   heading_weight: 0.3            # per rad of turn: a goal behind costs ~1 m extra
   hysteresis_bonus: 1.0          # the current goal must be beaten by 1 m-equivalent to switch
   same_goal_radius: 0.5          # m: a goal this close to the current one counts as the same
+complete_confirmations: 5       # updates (1 s each) without a frontier before COMPLETE: spans two 2 s SLAM map updates

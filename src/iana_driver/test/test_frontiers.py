@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from iana_driver.coverage import coverage
-from iana_driver.frontier_explorer import COMPLETE, GOAL, RANDOM, STUCK, FrontierExplorer, FrontierExplorerConfig
+from iana_driver.frontier_explorer import COMPLETE, GOAL, RANDOM, STUCK, WAIT, FrontierExplorer, FrontierExplorerConfig
 from iana_driver.frontiers import detect_frontiers
 from iana_driver.grid import Grid, standable_mask
 from iana_driver.selection import Blacklist, SelectionConfig, heading_change, select_frontier
@@ -152,7 +152,9 @@ def test_explorer_goal_then_complete_when_closed():
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2))
     dec = ex.update(open_room(), (1.0, 1.5, 0.0), 0.0)
     assert dec.kind == GOAL and dec.goal is not None
-    assert ex.update(grid(room()), (1.0, 1.5, 0.0), 1.0).kind == COMPLETE
+    assert ex.update(grid(room()), (1.0, 1.5, 0.0), 1.0).kind == WAIT       # confirm first
+    assert ex.update(grid(room()), (1.0, 1.5, 0.0), 2.0).kind == WAIT
+    assert ex.update(grid(room()), (1.0, 1.5, 0.0), 3.0).kind == COMPLETE
 
 
 def test_failed_goal_is_blacklisted_then_random_then_stuck():
@@ -205,5 +207,6 @@ def test_reached_goal_whose_frontier_stays_is_not_revisited():
     g, pose = open_room(), (1.0, 1.5, 0.0)
     goal = ex.update(g, pose, 0.0).goal
     ex.goal_reached()
+    ex.cfg.complete_confirmations = 1
     dec = ex.update(g, goal + (0.0,), 1.0)     # the frontier is still there (glass)
     assert dec.kind == COMPLETE

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from iana_driver.frontiers import detect_frontiers
 from iana_driver.selection import Blacklist, SelectionConfig, select_frontier
 
-GOAL, RANDOM, COMPLETE, STUCK = "goal", "random", "complete", "stuck"
+GOAL, RANDOM, COMPLETE, STUCK, WAIT = "goal", "random", "complete", "stuck", "wait"
 
 
 @dataclass
@@ -31,6 +31,7 @@ class FrontierExplorerConfig:
     blacklist_radius: float = 0.5     # m
     random_duration: float = 15.0     # s of random driving per fallback
     max_random_fallbacks: int = 3     # consecutive fallbacks with frontiers left before STUCK
+    complete_confirmations: int = 3   # consecutive updates without a frontier before COMPLETE (WAIT before)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
 
     def validate(self):
@@ -76,6 +77,7 @@ class FrontierExplorer:
         self.goals_sent = 0
         self.goals_failed = 0
         self.frontiers = []
+        self._empty_updates = 0
 
     def goal_failed(self, reason=""):
         if self.goal is not None:
@@ -118,6 +120,10 @@ class FrontierExplorer:
         if chosen is None:
             self.goal = None
             if not [f for f in frontiers if not self.visited.contains(f.goal)]:
+                # One empty search can be a map in mid-update (seen: "complete" at 65 % after 10 s).
+                self._empty_updates += 1
+                if self._empty_updates < self.cfg.complete_confirmations:
+                    return Decision(WAIT, reason="no frontier; confirming", frontiers=frontiers)
                 return Decision(COMPLETE, reason="no reachable frontier left", frontiers=frontiers)
             if self.fallbacks >= self.cfg.max_random_fallbacks:
                 return Decision(STUCK, reason="%d frontiers left, none reachable after %d random drives"
@@ -125,6 +131,7 @@ class FrontierExplorer:
             self.fallbacks += 1
             return Decision(RANDOM, reason="all %d reachable frontiers are blacklisted" % len(frontiers),
                             frontiers=frontiers)
+        self._empty_updates = 0
         if self.goal is None or math.hypot(chosen.goal[0] - self.goal[0], chosen.goal[1] - self.goal[1]) \
                 >= self.cfg.selection.same_goal_radius:
             self.goal = chosen.goal

@@ -19,7 +19,7 @@ from nav_msgs.msg import OccupancyGrid
 from visualization_msgs.msg import MarkerArray
 
 import iana_msgs.msg as msg
-from iana_driver.frontier_explorer import COMPLETE, GOAL, RANDOM, STUCK, FrontierExplorer, FrontierExplorerConfig
+from iana_driver.frontier_explorer import COMPLETE, GOAL, RANDOM, STUCK, WAIT, FrontierExplorer, FrontierExplorerConfig
 from iana_driver.grid import Grid
 from iana_driver.markers import exploration_markers
 from iana_driver.ros_params import load_dataclass
@@ -220,6 +220,9 @@ class FrontierExplorerNode:
                         self._return_to(start_pose, deadline)
                     self._finish(R.NO_FRONTIERS_LEFT, "exploration complete: " + decision.reason, explorer, True)
                     return
+                elif decision.kind == WAIT:
+                    self._cancel_move_base()
+                    self._sleep_until(now + rospy.Duration(self.update_period), deadline)
                 elif decision.kind == STUCK:
                     self._finish(R.STUCK, decision.reason, explorer, False)
                     return
