@@ -49,8 +49,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
   endforeach()
   find_package(rostest REQUIRED)
-  # Needs iana_sim (test_depend) and iana_start_up's robot_description.launch at run time. iana_start_up is not
-  # declared: it exec_depends on this package, and catkin would see a cycle.
+  # Needs iana_sim and iana_description's robot_description.launch at run time (both test_depend).
   add_rostest(test/integration/thesis_navigation.test DEPENDENCIES move_base)
   add_rostest(test/integration/bad_input.test DEPENDENCIES move_base)
   catkin_add_gtest(recovery_sequence_test src/recovery/recovery_sequence_test.cpp test/gtest_main.cpp)

@@ -29,6 +29,7 @@
   <exec_depend>tf2_ros</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>iana_description</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>actionlib_msgs</test_depend>
   <test_depend>iana_msgs</test_depend>

@@ -21,6 +21,6 @@
   <test_depend>iana_sim</test_depend>
   <test_depend>iana_slam_cpp</test_depend>
   <test_depend>iana_collision_detector</test_depend>
-  <test_depend>iana_start_up</test_depend>
+  <test_depend>iana_description</test_depend>
   <test_depend>nav_msgs</test_depend>
 </package>

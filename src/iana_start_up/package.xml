@@ -8,10 +8,21 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
-  <!-- The IANA packages startup.launch composes are not listed: several of them use this package's URDF
-       in their rostests (test_depend), and catkin orders packages by every dependency, so listing them
-       here would make a cycle. -->
-  <exec_depend>robot_state_publisher</exec_depend>
+  <!-- the packages startup.launch composes -->
+  <exec_depend>iana_description</exec_depend>
+  <exec_depend>iana_sim</exec_depend>
+  <exec_depend>iana_kobuki</exec_depend>
+  <exec_depend>iana_rplidar</exec_depend>
+  <exec_depend>iana_camera_pan_tilt</exec_depend>
+  <exec_depend>iana_slam_cpp</exec_depend>
+  <exec_depend>iana_collision_detector</exec_depend>
+  <exec_depend>iana_move_base</exec_depend>
+  <exec_depend>iana_navigation</exec_depend>
+  <exec_depend>iana_controller</exec_depend>
+  <exec_depend>iana_speech</exec_depend>
+  <exec_depend>iana_person_detection</exec_depend>
+  <exec_depend>iana_text_recognition</exec_depend>
+  <exec_depend>iana_user_io</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>
 

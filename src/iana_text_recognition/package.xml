@@ -27,6 +27,6 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>iana_sim</test_depend>
-  <test_depend>iana_start_up</test_depend>
+  <test_depend>iana_description</test_depend>
   <test_depend>robot_state_publisher</test_depend>
 </package>

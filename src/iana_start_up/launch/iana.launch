@@ -16,6 +16,8 @@
 
   <include file="$(find iana_collision_detector)/launch/collision_detector.launch"/>
   <include file="$(find iana_move_base)/launch/move_base.launch"/>
+  <!-- explore / explore_random / go_to actions and both explorers (one driver at a time) -->
+  <include file="$(find iana_navigation)/launch/iana_navigation.launch"/>
   <include file="$(find iana_controller)/launch/controller.launch"/>
   <include file="$(find iana_speech)/launch/speech.launch">
     <arg name="mute" value="$(arg mute)"/>

@@ -17,7 +17,7 @@
   <param name="use_sim_time" value="$(arg sim)"/>
 
   <!-- The robot model: URDF and robot_state_publisher (TF base_footprint -> sensors). -->
-  <include file="$(find iana_start_up)/launch/robot_description.launch"/>
+  <include file="$(find iana_description)/launch/robot_description.launch"/>
 
   <!-- Sensors and base: the simulator or the hardware, one topic and frame contract. -->
   <include if="$(arg sim)" file="$(find iana_start_up)/launch/simulation.launch">

@@ -30,7 +30,8 @@ def _node_names(master_uri):
 # The nodes IANA runs on top of either the simulator or the hardware (iana.launch).
 IANA_NODES = {'/robot_state_publisher', '/slam_node', '/collision_detector', '/move_base', '/controller_node',
               '/speech_node', '/person_detection', '/person_data', '/text_recognition',
-              '/door_sign_mapper', '/face_tracker'}
+              '/door_sign_mapper', '/face_tracker', '/iana_navigation', '/random_explorer',
+              '/frontier_explorer'}
 CASES = {
     # sim:=false on a machine without the robot: the drivers run and retry their devices.
     'hardware-args': (['sim:=false', 'ui:=false', 'mute:=true', 'kobuki_port:=/nonexistent/kobuki',

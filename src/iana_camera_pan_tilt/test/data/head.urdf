@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Test fixture: only the pan/tilt head chain of iana_start_up/urdf/iana.urdf (same joints, axes and
+<!-- Test fixture: only the pan/tilt head chain of iana_description/urdf/iana.urdf (same joints, axes and
      offsets), so the closed-loop rostest does not depend on the bring-up package. -->
 <robot name="iana_head">
   <link name="pan_tilt_base"/>

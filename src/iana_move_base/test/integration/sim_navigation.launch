@@ -12,7 +12,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
-  <include file="$(find iana_start_up)/launch/robot_description.launch"/>
+  <include file="$(find iana_description)/launch/robot_description.launch"/>
   <node pkg="iana_move_base" type="ground_truth_as_map.py" name="ground_truth_as_map"/>
   <include file="$(find iana_move_base)/launch/move_base.launch">
     <arg name="connectivity" value="$(arg connectivity)" unless="$(arg thesis)"/>

@@ -10,7 +10,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="cameras" value="false"/>
   </include>
-  <include file="$(find iana_start_up)/launch/robot_description.launch"/>
+  <include file="$(find iana_description)/launch/robot_description.launch"/>
   <include file="$(find iana_slam_cpp)/launch/slam.launch">
     <arg name="use_sim_time" value="true"/>
   </include>

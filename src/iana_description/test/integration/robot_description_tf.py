@@ -54,4 +54,4 @@ class TestRobotDescription(unittest.TestCase):
 
 if __name__ == '__main__':
     rospy.init_node('robot_description_tf')
-    rostest.rosrun('iana_start_up', 'robot_description_tf', TestRobotDescription)
+    rostest.rosrun('iana_description', 'robot_description_tf', TestRobotDescription)
