@@ -1,5 +1,5 @@
 # person_detection node (loaded by launch/person_detection.launch). Numbers are justified in
-# docs/benchmarks/iana_person_detection.md; names follow thesis §4.9.1.1 where it had them.
+# docs/benchmarks.md; names follow thesis §4.9.1.1 where it had them.
 detector: hog                   # hog (dlib: 99.6 % LFW recall, few false positives) | haar (OpenCV, faster)
 scale_factor: 0.5               # detection runs on the ROI scaled by this; recognition uses full resolution
 hog_upsample: 1                 # dlib pyramid upsampling: 1 finds faces down to ~40 px in the scaled image (80 px at 720p)

@@ -1,5 +1,5 @@
 # slam_node parameters (loaded by launch/slam.launch). The same SLAM defaults are used by
-# slam_offline on the benchmark logs; see docs/benchmarks/iana_slam_cpp.md.
+# slam_offline on the benchmark logs; see docs/benchmarks.md.
 mode: mapping                 # mapping | localization (localization needs map_file)
 map_frame: map                # REP 105
 odom_frame: odom

@@ -3,7 +3,7 @@
 Distances are Euclidean between 128-d dlib embeddings. A person is represented by the mean of their
 stored vectors. A track (the same face over several frames) is compared by the mean of its frames'
 distances to that person mean; at 0.5 that named 100 % of known tracks correctly and 0 % of strangers
-in the open-set benchmark (docs/benchmarks/iana_person_detection.md), where the distance of the
+in the open-set benchmark (docs/benchmarks.md), where the distance of the
 track's mean embedding named 10.7 % of strangers.
 
 Confidence is defined as in the thesis' code, confidence = 1 - distance / 2 (clipped to 0..1): the
