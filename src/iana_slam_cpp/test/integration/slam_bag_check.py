@@ -1,9 +1,7 @@
 #!/usr/bin/env python3
 """Rostest node: plays the TurtleBot 4 bag and checks slam_node's map, TF, pose and services."""
 import os
-import subprocess
 import tempfile
-import time
 import unittest
 
 import rospy
@@ -16,17 +14,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 
-# The bag lives in the shared dataset folder, not in the repository (3 MB, no licence to ship it).
-DEFAULT_BAG = '/work/shared/datasets/slam/real_robot/turtlebot4_olin_mac/macfirst_floor_take_2.bag'
-
-
-def wait_for(predicate, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline and not rospy.is_shutdown():
-        if predicate():
-            return True
-        time.sleep(0.1)
-    return predicate()
+from bag_fixture import bag_path, play, stop, wait_for
 
 
 class SlamBagTest(unittest.TestCase):
@@ -40,17 +28,12 @@ class SlamBagTest(unittest.TestCase):
         rospy.Subscriber('/tf', TFMessage, cls._on_tf)
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
-        bag = os.environ.get('IANA_SLAM_BAG', DEFAULT_BAG)
-        if not os.path.exists(bag):
-            raise AssertionError('test bag not found: %s (set IANA_SLAM_BAG)' % bag)
-        cls.player = subprocess.Popen(['rosbag', 'play', '--clock', '-q', '--delay=1', bag],
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        bag = bag_path()
+        cls.player = play(bag)
 
     @classmethod
     def tearDownClass(cls):
-        if cls.player.poll() is None:
-            cls.player.terminate()
-            cls.player.wait(10)
+        stop(cls.player)
 
     @classmethod
     def _on_tf(cls, msg):

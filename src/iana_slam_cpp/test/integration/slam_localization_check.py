@@ -1,8 +1,5 @@
 #!/usr/bin/env python3
 """Rostest node: localization mode on a saved map; the map must stay as loaded."""
-import os
-import subprocess
-import time
 import unittest
 
 import rospy
@@ -11,16 +8,7 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from iana_msgs.srv import Relocalize
 from nav_msgs.msg import OccupancyGrid
 
-DEFAULT_BAG = '/work/shared/datasets/slam/real_robot/turtlebot4_olin_mac/macfirst_floor_take_2.bag'
-
-
-def wait_for(predicate, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline and not rospy.is_shutdown():
-        if predicate():
-            return True
-        time.sleep(0.1)
-    return predicate()
+from bag_fixture import bag_path, play, stop, wait_for
 
 
 class SlamLocalizationTest(unittest.TestCase):
@@ -30,19 +18,14 @@ class SlamLocalizationTest(unittest.TestCase):
         cls.maps, cls.poses = [], []
         rospy.Subscriber('map', OccupancyGrid, cls.maps.append)
         rospy.Subscriber('slam/pose', PoseWithCovarianceStamped, cls.poses.append)
-        bag = os.environ.get('IANA_SLAM_BAG', DEFAULT_BAG)
-        if not os.path.exists(bag):
-            raise AssertionError('test bag not found: %s (set IANA_SLAM_BAG)' % bag)
+        bag = bag_path()
         rospy.wait_for_service('slam/relocalize', 30.0)
         cls.relocalize = rospy.ServiceProxy('slam/relocalize', Relocalize)
-        cls.player = subprocess.Popen(['rosbag', 'play', '--clock', '-q', '--delay=1', bag],
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        cls.player = play(bag)
 
     @classmethod
     def tearDownClass(cls):
-        if cls.player.poll() is None:
-            cls.player.terminate()
-            cls.player.wait(10)
+        stop(cls.player)
 
     def test_tracks_on_the_loaded_map_without_changing_it(self):
         self.assertTrue(wait_for(lambda: self.maps, 30.0), 'no map')
