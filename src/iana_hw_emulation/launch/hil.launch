@@ -38,7 +38,9 @@
   <include file="$(find iana_rplidar)/launch/rplidar_emulator.launch">
     <arg name="device_link" value="$(arg rplidar_link)"/>
     <arg name="world" value="$(arg world)"/>
-    <arg name="follow_pose_topic" value="kobuki_emulator/ground_truth/pose"/>
+    <!-- the simulator's 50 Hz true pose (relative to the start, as the emulator expects) directly: through the
+         Kobuki emulator's 20 Hz copy each revolution began from a pose ~35 ms older than its stamp -->
+    <arg name="follow_pose_topic" value="hil_sim/sim/ground_truth/pose"/>
   </include>
   <group if="$(arg cameras)">
     <include file="$(find iana_cameras)/launch/zoom_camera_emulator.launch">

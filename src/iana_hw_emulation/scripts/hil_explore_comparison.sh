@@ -16,7 +16,9 @@ PORT=$((20000 + RANDOM % 20000))
 for C in "${CONDITIONS[@]}"; do
   export ROS_MASTER_URI="http://localhost:${PORT}"
   if [ "$C" = sim ]; then
-    roslaunch -p "$PORT" iana_navigation sim_exploration.launch world:="$WORLD" real_time_factor:=1.0 seed:=0 > "$OUT/$C.log" 2>&1 &
+    # iana_navigation keeps its exploration stack launch with its rostests
+    roslaunch -p "$PORT" "$(rospack find iana_navigation)/test/integration/sim_exploration.launch" world:="$WORLD" \
+      real_time_factor:=1.0 seed:=0 > "$OUT/$C.log" 2>&1 &
     REMAP=()
   else
     roslaunch -p "$PORT" iana_hw_emulation hil_exploration.launch world:="$WORLD" seed:=0 > "$OUT/$C.log" 2>&1 &

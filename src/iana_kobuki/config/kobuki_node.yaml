@@ -9,6 +9,9 @@ feedback_timeout: 0.5           # s, no valid feedback (50 Hz) for this long = l
 reconnect_period: 1.0           # s, between attempts to reopen a vanished device
 max_linear_velocity: 0.7        # m/s, Kobuki specification
 max_angular_velocity: 3.1416    # rad/s, Kobuki specification (180 deg/s)
+acceleration_limiter: false     # kobuki_node's default (kobuki_ros.cpp; notes hardware-protocols.md): off. move_base's
+                                # DWA plans with acc_lim_x 1.0 m/s^2, as fast as the simulated base accelerates;
+                                # true applies kobuki_driver's limits below, a slower ramp than the planner assumes
 linear_acceleration: 0.5        # m/s^2, kobuki_driver's acceleration limiter
 linear_deceleration: 0.6        # m/s^2, same source; braking may be a little harder than speeding up
 angular_acceleration: 3.5       # rad/s^2, same source

@@ -92,3 +92,31 @@ def test_external_physics_turns_true_motion_into_encoders_and_gyro(tmp_path):
     assert s.x == pytest.approx(pose.x, abs=0.01) and s.y == pytest.approx(pose.y, abs=0.01)
     assert math.cos(s.yaw - pose.yaw) == pytest.approx(1.0, abs=1e-4)
     assert s.v == pytest.approx(-0.1, abs=0.02)
+
+
+def test_odometry_noise_drifts_like_the_simulator(tmp_path):
+    """With iana_sim's odometry errors the gyro's scale error turns into heading drift in proportion to the
+    angle turned (2 deg per revolution), and the encoders disagree with the true travel by wheel slip."""
+    from iana_sim.kinematics import Pose2D, integrate_arc
+    from iana_sim.odometry import OdometryConfig
+    noise = OdometryConfig(wheel_slip_std=0.01, gyro_drift_per_revolution=math.radians(2.0), gyro_noise_density=0.0)
+    emu = KobukiEmulator(str(tmp_path / 'kobuki'), seed=3, gyro_noise_deg=0.0, odometry_noise=noise)
+    odo, finder = KobukiOdometry(), p.PacketFinder()
+    pose, turned = Pose2D(), 0.0
+    for v, w, seconds in ((0.0, 0.0, 0.1), (0.0, 1.0, 4 * math.pi), (0.3, 0.0, 10.0)):   # at rest first: the
+        # driver takes its heading offset from the first packet   # two revolutions, then 3 m straight
+        for _ in range(int(round(seconds / 0.02))):
+            pose = integrate_arc(pose, v, w, 0.02)
+            turned += abs(w) * 0.02
+            emu.set_true_pose(pose.x, pose.y, pose.yaw, 0.02)
+            emu.step(0.02)
+            for payload in finder.feed(emu.feedback_frame()):
+                fb = p.decode_feedback(payload)
+                odo.update(fb.core, fb.inertial)
+    s = odo.state
+    heading_error = math.atan2(math.sin(s.yaw - pose.yaw), math.cos(s.yaw - pose.yaw))
+    assert heading_error == pytest.approx(math.radians(2.0) * turned / (2 * math.pi), abs=math.radians(0.1))
+    travelled = math.hypot(s.x, s.y)
+    # slip: not exact, but within a few sigma (0.01 m * sqrt(3 m) per wheel) of the true 3 m
+    assert travelled != pytest.approx(math.hypot(pose.x, pose.y), abs=1e-4)
+    assert travelled == pytest.approx(math.hypot(pose.x, pose.y), abs=0.06)

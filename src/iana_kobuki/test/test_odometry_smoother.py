@@ -65,6 +65,13 @@ def test_smoother_respects_accel_and_decel_limits():
     assert v == pytest.approx(0.24)
 
 
+def test_smoother_without_acceleration_limit_only_clamps_speeds():
+    sm = VelocitySmoother(SmootherConfig(limit_acceleration=False))
+    assert sm.step(0.4, -1.0, 0.02) == (0.4, -1.0)       # no ramp: the target at once
+    assert sm.step(2.0, 10.0, 0.02) == (0.7, math.pi)    # but never beyond the Kobuki's top speeds
+    assert sm.step(0.0, 0.0, 0.02) == (0.0, 0.0)
+
+
 def test_watchdog_times_out_and_rejects_nan():
     wd = CommandWatchdog(0.6)
     assert wd.command(0.0) == (0.0, 0.0)

@@ -1,4 +1,5 @@
 """The driver core against the emulator over a real pty (pyserial), no ROS."""
+import math
 import time
 
 import numpy as np
@@ -100,3 +101,20 @@ def test_ranges_follow_the_pose_from_the_next_revolution(tmp_path):
     after = emu._ranges
     assert not np.array_equal(after, before)
     assert np.array_equal(after, emu.truth())
+
+
+def test_dead_sector_and_range_limit_give_no_return(tmp_path):
+    """The mount column behind the robot (base-frame angle pi: lidar angle 180 deg, as rplidar_ros's
+    ROS angle = pi - lidar angle and the 180 deg mount cancel) and walls beyond range_max come back as
+    distance 0, like a real A1."""
+    open_ = RplidarEmulator(str(tmp_path / 'a'), world='test_room')
+    shadowed = RplidarEmulator(str(tmp_path / 'b'), world='test_room', dead_angle_width=math.radians(40.0),
+                               range_max=3.0)
+    full, cut = open_.truth(), shadowed.truth()
+    tenth = np.arange(3600)
+    behind = np.abs(tenth - 1800) < 190                    # within 19 deg of base angle pi
+    assert np.all(full[behind] > 0.0) and np.all(cut[behind] == 0.0)
+    ahead = np.abs(tenth - 1800) > 210
+    assert np.all(cut[ahead][full[ahead] >= 3.0] == 0.0)
+    near = ahead & (full > 0.0) & (full < 3.0)
+    assert near.any() and np.allclose(cut[near], full[near], atol=1e-6)

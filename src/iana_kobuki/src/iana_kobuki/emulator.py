@@ -4,7 +4,9 @@ and injects faults (corrupt checksums, dropped bytes, a USB disconnect). ROS-fre
 
 Physics comes from iana_sim's DiffDrive (no walls), or, in hardware-in-the-loop runs, from outside: the caller
 reads the commanded motion with commanded_velocity() and feeds the true motion back with set_true_pose() (the
-simulator then owns walls and contacts); the emulator turns that motion into encoder ticks and the gyro."""
+simulator then owns walls and contacts); the emulator turns that motion into encoder ticks and the gyro.
+Those measurements err like iana_sim's own odometry (iana_sim.odometry.OdometryConfig: wheel slip, a gyro scale
+error, gyro noise) when `odometry_noise` is given, so a hardware-in-the-loop run drifts as a simulated one does."""
 import math
 import os
 import pty
@@ -14,6 +16,7 @@ import time
 import tty
 
 from iana_sim.kinematics import DiffDrive, KobukiConfig, Pose2D, integrate_arc
+from iana_sim.odometry import OdometryConfig
 
 from iana_kobuki import protocol as p
 from iana_kobuki.odometry import TICK_TO_RAD, WHEEL_RADIUS
@@ -24,10 +27,14 @@ HARDWARE = p.Version(1, 0, 4)
 
 
 class KobukiEmulator:
-    def __init__(self, link_path, seed=0, gyro_noise_deg=0.05, battery_dv=160):
+    def __init__(self, link_path, seed=0, gyro_noise_deg=0.05, battery_dv=160, odometry_noise=None):
         self.link_path = link_path
         self.rng = random.Random(seed)
         self.gyro_noise_deg = gyro_noise_deg
+        # None: exact encoders and an exact integrated gyro (plus gyro_noise_deg on each reading)
+        self.noise = odometry_noise or OdometryConfig(0.0, 0.0, 0.0)
+        self._gyro_scale = self.noise.gyro_drift_per_revolution / (2.0 * math.pi)
+        self.gyro_yaw = 0.0                  # rad, heading as the gyro integrates it (drifts with the noise)
         self.battery = battery_dv
         self.drive = DiffDrive(KobukiConfig())
         self.pose = Pose2D()
@@ -47,7 +54,7 @@ class KobukiEmulator:
         self._running = False
         self._thread = None
         self.external = False   # True: set_true_pose() moves the base, step() only advances the clock
-        self._true_w = 0.0
+        self._gyro_rate = 0.0
 
     # ------------------------------------------------------------ pty
     def _open(self):
@@ -95,6 +102,22 @@ class KobukiEmulator:
         if cmd.gp_out is not None:
             self.gp_out = cmd.gp_out
 
+    def _measure(self, left, right, dyaw, dt):
+        """Adds true wheel travel [m] and heading change [rad] over dt [s] to the encoders and the gyro, with
+        iana_sim's odometry errors (slip per sqrt(m) of travel, gyro scale error, white gyro noise)."""
+        n = self.noise
+        if n.wheel_slip_std > 0.0:
+            left += self.rng.gauss(0.0, n.wheel_slip_std * math.sqrt(abs(left)))
+            right += self.rng.gauss(0.0, n.wheel_slip_std * math.sqrt(abs(right)))
+        gyro = dyaw * (1.0 + self._gyro_scale)
+        if n.gyro_noise_density > 0.0 and dt:
+            gyro += self.rng.gauss(0.0, n.gyro_noise_density * math.sqrt(dt))
+        per_tick = TICK_TO_RAD * WHEEL_RADIUS
+        self.ticks[0] += left / per_tick
+        self.ticks[1] += right / per_tick
+        self.gyro_yaw = math.atan2(math.sin(self.gyro_yaw + gyro), math.cos(self.gyro_yaw + gyro))
+        return gyro
+
     def commanded_velocity(self):
         """(v [m/s], w [rad/s]) of the last BaseControl, for an external physics engine."""
         left, right = self.wheel_cmd
@@ -111,11 +134,9 @@ class KobukiEmulator:
             mid = p0.yaw + dyaw / 2.0
             ds = (x - p0.x) * math.cos(mid) + (y - p0.y) * math.sin(mid)
             half = self.drive.config.wheel_separation / 2.0
-            per_tick = TICK_TO_RAD * WHEEL_RADIUS
-            self.ticks[0] += (ds - dyaw * half) / per_tick
-            self.ticks[1] += (ds + dyaw * half) / per_tick
+            gyro = self._measure(ds - dyaw * half, ds + dyaw * half, dyaw, dt or FEEDBACK_PERIOD)
             if dt:
-                self._true_w = dyaw / dt
+                self._gyro_rate = gyro / dt
             self.pose = Pose2D(x, y, yaw)
 
     def step(self, dt):
@@ -128,16 +149,16 @@ class KobukiEmulator:
         b = self.drive.config.wheel_separation
         self.drive.update_velocity((left + right) / 2.0, (right - left) / b, dt)
         dl, dr = self.drive.wheel_displacements(dt)
+        yaw0 = self.pose.yaw
         self.pose = integrate_arc(self.pose, self.drive.v, self.drive.w, dt)
-        per_tick = TICK_TO_RAD * WHEEL_RADIUS
-        self.ticks[0] += dl / per_tick
-        self.ticks[1] += dr / per_tick
+        dyaw = math.atan2(math.sin(self.pose.yaw - yaw0), math.cos(self.pose.yaw - yaw0))
+        self._measure(dl, dr, dyaw, dt)
         self.clock_ms = (self.clock_ms + int(round(dt * 1000))) & 0xFFFF
 
     def feedback_frame(self):
         with self._lock:
-            pose, ticks = self.pose, tuple(self.ticks)
-            rate = self._true_w if self.external else self.drive.w
+            gyro_yaw, ticks = self.gyro_yaw, tuple(self.ticks)
+            rate = self._gyro_rate if self.external else self.drive.w * (1.0 + self._gyro_scale)
         core = p.CoreSensors(
             time_stamp=self.clock_ms, bumper=self.bumper, wheel_drop=self.wheel_drop, cliff=self.cliff,
             left_encoder=int(math.floor(ticks[0])) & 0xFFFF,
@@ -145,7 +166,7 @@ class KobukiEmulator:
             left_pwm=int(max(-100, min(100, 100 * self.wheel_cmd[0] / 0.7))),
             right_pwm=int(max(-100, min(100, 100 * self.wheel_cmd[1] / 0.7))),
             battery=self.battery)
-        yaw_deg = math.degrees(pose.yaw) + self.rng.gauss(0.0, self.gyro_noise_deg)
+        yaw_deg = math.degrees(gyro_yaw) + self.rng.gauss(0.0, self.gyro_noise_deg)
         yaw_cdeg = ((yaw_deg * 100.0 + 18000.0) % 36000.0) - 18000.0
         payload = (core.encode() + p.Inertial(int(round(yaw_cdeg)), int(round(math.degrees(rate) * 100))).encode()
                    + p.Cliff(2000, 2000, 2000).encode() + p.Current(5, 5).encode())

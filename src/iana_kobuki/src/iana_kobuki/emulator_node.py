@@ -10,6 +10,8 @@ from std_msgs.msg import String
 # CoreSensors bumper bits (kobuki_driver's layout) of the simulator's bumper events
 BUMPER_BITS = {BumperEvent.RIGHT: 0x01, BumperEvent.CENTER: 0x02, BumperEvent.LEFT: 0x04}
 
+from iana_sim.odometry import OdometryConfig
+
 from iana_kobuki.emulator import KobukiEmulator
 
 
@@ -17,7 +19,11 @@ class EmulatorNode:
     def __init__(self):
         self.emu = KobukiEmulator(rospy.get_param('~device_link', '/tmp/iana_kobuki'),
                                   seed=rospy.get_param('~seed', 0),
-                                  gyro_noise_deg=rospy.get_param('~gyro_noise', 0.05))
+                                  gyro_noise_deg=rospy.get_param('~gyro_noise', 0.05),
+                                  odometry_noise=OdometryConfig(
+                                      wheel_slip_std=rospy.get_param('~wheel_slip_std', 0.0),
+                                      gyro_drift_per_revolution=rospy.get_param('~gyro_drift_per_revolution', 0.0),
+                                      gyro_noise_density=rospy.get_param('~gyro_noise_density', 0.0)))
         self.frame = rospy.get_param('~frame_id', 'odom')
         self.pose_pub = rospy.Publisher('kobuki_emulator/ground_truth/pose', PoseStamped, queue_size=10)
         rospy.Subscriber('kobuki_emulator/fault', String, self.on_fault, queue_size=10)

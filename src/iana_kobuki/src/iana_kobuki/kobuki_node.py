@@ -35,7 +35,8 @@ class KobukiNode:
         self.smoother = VelocitySmoother(SmootherConfig(
             max_linear=g('max_linear_velocity', 0.7), max_angular=g('max_angular_velocity', math.pi),
             accel_linear=g('linear_acceleration', 0.5), decel_linear=g('linear_deceleration', 0.6),
-            accel_angular=g('angular_acceleration', 3.5), decel_angular=g('angular_deceleration', 4.2)))
+            accel_angular=g('angular_acceleration', 3.5), decel_angular=g('angular_deceleration', 4.2),
+            limit_acceleration=g('acceleration_limiter', False)))
         self.odometry = KobukiOdometry(g('use_imu_heading', True))
         self.pose_var = g('pose_variance', [0.1, 0.1, 0.05])
         self.motor_enabled = True

@@ -15,6 +15,7 @@ class SmootherConfig:
     decel_linear: float = 0.6          # m/s^2
     accel_angular: float = 3.5         # rad/s^2
     decel_angular: float = 4.2         # rad/s^2
+    limit_acceleration: bool = True    # False: only the speed limits (kobuki_node's acceleration_limiter: false)
 
 
 def _step(current, target, accel, decel, dt):
@@ -39,6 +40,9 @@ class VelocitySmoother:
         dt = max(0.0, min(dt, 0.5))   # a stalled loop must not turn into one full-size jump
         v_target = max(-c.max_linear, min(c.max_linear, v_target))
         w_target = max(-c.max_angular, min(c.max_angular, w_target))
+        if not c.limit_acceleration:
+            self.v, self.w = v_target, w_target
+            return self.v, self.w
         self.v = _step(self.v, v_target, c.accel_linear, c.decel_linear, dt)
         self.w = _step(self.w, w_target, c.accel_angular, c.decel_angular, dt)
         return self.v, self.w

@@ -24,18 +24,25 @@ WRITE_PERIOD = 0.01            # s, nodes are written in chunks this often
 
 
 class RplidarEmulator:
-    def __init__(self, link_path, world='test_room', pose=None, rate_hz=5.5, seed=0, noise_fraction=0.005):
+    def __init__(self, link_path, world='test_room', pose=None, rate_hz=5.5, seed=0, noise_fraction=0.005,
+                 range_max=12.0, dead_angle_center=math.pi, dead_angle_width=0.0, dropout_probability=0.0):
+        """range_max [m]: farther walls give no return; dead_angle_* [rad, base frame]: a sector shadowed by
+        the robot's own mount column (iana_sim's lidar model; 0 width = none); dropout_probability: samples
+        without a return (dark or shiny spots)."""
         self.link_path = link_path
         self.rng = random.Random(seed)
         self.nprng = np.random.default_rng(seed)
         self.rate_hz = rate_hz
         self.noise_fraction = noise_fraction
+        self.range_max = float(range_max)
+        self.dropout_probability = float(dropout_probability)
         w = load_world(world)
         self.state = WorldState(w)
         self.start_pose = tuple(w.start)
         self.pose = pose if pose is not None else self.start_pose
         self._pose_changed = False
-        self.lidar = Lidar(LidarConfig(num_beams=3600, range_max=12.0, dead_angle_width=0.0))
+        self.lidar = Lidar(LidarConfig(num_beams=3600, range_max=self.range_max, dead_angle_center=dead_angle_center,
+                                       dead_angle_width=dead_angle_width))
         self.info = p.DeviceInfo(model=0x18, firmware_minor=29, firmware_major=1, hardware=7,
                                  serial=bytes(range(16)))
         self.health = p.Health()
@@ -61,7 +68,7 @@ class RplidarEmulator:
         ros_angle = math.pi - np.radians(tenth / 10.0)       # rplidar_ros: ROS angle = pi - lidar angle
         k = np.round((ros_angle + math.pi) / self.lidar.angle_increment).astype(int) % 3600
         out = r[k]
-        out[out >= 12.0] = 0.0
+        out[(out >= self.range_max) | self.lidar.dead[k]] = 0.0
         return out
 
     def set_pose(self, x, y, yaw):
@@ -129,7 +136,7 @@ class RplidarEmulator:
             a = self.angle + self.rng.uniform(-0.05, 0.05) * step
             a %= 360.0
             r = float(self._ranges[int(a * 10.0) % 3600])
-            if r > 0.0 and r >= 0.15:
+            if r >= 0.15 and not (self.dropout_probability and self.rng.random() < self.dropout_probability):
                 d = r * 1000.0 * (1.0 + self.nprng.normal(0.0, self.noise_fraction))
                 q = 47
             else:

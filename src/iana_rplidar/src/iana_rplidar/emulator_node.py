@@ -15,7 +15,11 @@ class EmulatorNode:
                                    world=rospy.get_param('~world', 'test_room'),
                                    pose=tuple(pose) if len(pose) == 3 else None,
                                    rate_hz=rospy.get_param('~rate', 5.5), seed=rospy.get_param('~seed', 0),
-                                   noise_fraction=rospy.get_param('~noise_fraction', 0.005))
+                                   noise_fraction=rospy.get_param('~noise_fraction', 0.005),
+                                   range_max=rospy.get_param('~range_max', 12.0),
+                                   dead_angle_center=rospy.get_param('~dead_angle_center', math.pi),
+                                   dead_angle_width=rospy.get_param('~dead_angle_width', 0.0),
+                                   dropout_probability=rospy.get_param('~dropout_probability', 0.0))
         rospy.Subscriber('rplidar_emulator/fault', String, self.on_fault, queue_size=10)
         follow = rospy.get_param('~follow_pose_topic', '')
         if follow:
