@@ -10,11 +10,13 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <time.h>
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <iana_msgs/PoseGraphNodes.h>
 #include <iana_msgs/Relocalize.h>
 #include <map_msgs/SaveMap.h>
 #include <nav_msgs/MapMetaData.h>
@@ -65,6 +67,8 @@ class SlamNode {
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
     pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("slam/pose", 10);
+    // Latched: the door-sign mapper anchors labels to nodes and may start after SLAM.
+    graph_nodes_pub_ = nh_.advertise<iana_msgs::PoseGraphNodes>("slam/graph_nodes", 1, true);
     if (config_.mode == "localization") {
       slam::OccupancyMap map;
       std::string error;
@@ -229,17 +233,25 @@ class SlamNode {
         DoReset();
         continue;
       }
-      Process(q);
-      if (mapper_ && (ros::WallTime::now() - last_map).toSec() >= config_.map_update_interval) {
+      const bool optimised = Process(q);
+      const bool map_due = mapper_ && (ros::WallTime::now() - last_map).toSec() >= config_.map_update_interval;
+      if (map_due) {
         last_map = ros::WallTime::now();
         PublishMap(mapper_->BuildMap(), q.stamp);
       }
+      // After each optimisation (nodes moved), else with the map when nodes were added: O(nodes) each
+      // time, like the map, never per scan.
+      if (mapper_ && (optimised || (map_due && published_nodes_ != node_scans_.size()))) PublishGraphNodes(q.stamp);
     }
   }
 
   void DoReset() {
     if (mapper_) {
       mapper_->Reset();
+      node_scans_.clear();
+      node_stamps_.clear();
+      optimizations_seen_ = 0;
+      PublishGraphNodes(ros::Time::now());  // empty: old nodes are gone, ids start again at 0
       std::lock_guard<std::mutex> lock(state_mutex_);
       map_to_odom_ = slam::Pose2();
       have_estimate_ = false;
@@ -255,14 +267,26 @@ class SlamNode {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
   }
 
-  void Process(const QueuedScan& q) {
+  // Returns true when the pose graph was optimised by this scan.
+  bool Process(const QueuedScan& q) {
     const ros::WallTime started = ros::WallTime::now();
     const double cpu_started = ThreadCpuSeconds();
+    bool optimised = false;
     slam::Pose2 pose, map_to_odom;
     double score = 1.0;
     if (mapper_) {
       pose = mapper_->AddScan(q.stamp.toSec(), q.scan, q.odom, q.laser_offset);
       map_to_odom = mapper_->MapToOdom();
+      // A scan that became a node sits at the node itself (zero offset), so ScanPose of that scan is
+      // the node's optimised pose: the graph's nodes are read through the core's public interface.
+      if (mapper_->statistics().nodes > node_scans_.size()) {
+        node_scans_.push_back(mapper_->num_scans() - 1);
+        node_stamps_.push_back(q.stamp);
+      }
+      if (mapper_->statistics().optimizations != optimizations_seen_) {
+        optimizations_seen_ = mapper_->statistics().optimizations;
+        optimised = true;
+      }
     } else {
       if (pending_relocalize_.exchange(false)) {
         std::lock_guard<std::mutex> lock(state_mutex_);
@@ -301,6 +325,22 @@ class SlamNode {
     ROS_INFO_THROTTLE(30.0, "slam_node: %zu scans, mean %.2f ms per scan (%.2f ms CPU), %zu dropped", processed_scans_,
                       1e3 * processing_seconds_ / processed_scans_, 1e3 * processing_cpu_seconds_ / processed_scans_,
                       dropped_scans_);
+    return optimised;
+  }
+
+  void PublishGraphNodes(const ros::Time& stamp) {
+    iana_msgs::PoseGraphNodes msg;
+    msg.header.stamp = stamp;
+    msg.header.frame_id = config_.map_frame;
+    msg.ids.reserve(node_scans_.size());
+    msg.stamps = node_stamps_;
+    msg.poses.reserve(node_scans_.size());
+    for (size_t i = 0; i < node_scans_.size(); ++i) {
+      msg.ids.push_back(static_cast<uint32_t>(i));
+      msg.poses.push_back(conv::ToPoseMsg(mapper_->ScanPose(node_scans_[i])));
+    }
+    graph_nodes_pub_.publish(msg);
+    published_nodes_ = node_scans_.size();
   }
 
   void PublishMap(const slam::OccupancyMap& map, const ros::Time& stamp) {
@@ -396,7 +436,7 @@ class SlamNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Publisher map_pub_, metadata_pub_, pose_pub_;
+  ros::Publisher map_pub_, metadata_pub_, pose_pub_, graph_nodes_pub_;
   ros::Subscriber scan_sub_;
   ros::ServiceServer save_srv_, reset_srv_, relocalize_srv_;
   ros::Timer tf_timer_;
@@ -423,6 +463,12 @@ class SlamNode {
 
   std::mutex map_mutex_;  // guards last_map_
   slam::OccupancyMap last_map_;
+
+  // Worker thread only: the scan index and stamp of each graph node (node id = position).
+  std::vector<size_t> node_scans_;
+  std::vector<ros::Time> node_stamps_;
+  size_t optimizations_seen_ = 0;
+  size_t published_nodes_ = 0;
 
   size_t processed_scans_ = 0;     // worker thread only
   double processing_seconds_ = 0.0;  // worker thread only
