@@ -17,7 +17,8 @@ NAME="$(basename "$WORLD" .yaml)"
 # roslaunch starts nodes in ROS_HOME: a world file must be given to the simulator as an absolute path
 [ -f "$WORLD" ] && WORLD="$(cd "$(dirname "$WORLD")" && pwd)/$(basename "$WORLD")"
 mkdir -p "$OUT"
-PORT=$((20000 + RANDOM % 20000))
+# EXPLORE_PORT: first master port (one per strategy, counting up); a random one by default
+PORT="${EXPLORE_PORT:-$((20000 + RANDOM % 20000))}"
 JSONS=()
 for STRATEGY in "${STRATEGIES[@]}"; do
   export ROS_MASTER_URI="http://localhost:${PORT}"
