@@ -10,11 +10,13 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>rospy</build_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>iana_sim</exec_depend>
   <exec_depend>iana_kobuki</exec_depend>
   <exec_depend>iana_rplidar</exec_depend>
   <exec_depend>iana_cameras</exec_depend>
-  <exec_depend>topic_tools</exec_depend>
   <exec_depend>iana_description</exec_depend>
   <exec_depend>iana_slam_cpp</exec_depend>
   <exec_depend>iana_move_base</exec_depend>
@@ -22,4 +24,6 @@
   <exec_depend>iana_navigation</exec_depend>
 
   <test_depend>roslaunch</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>

@@ -13,6 +13,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>iana_msgs</exec_depend>
   <exec_depend>iana_sim</exec_depend>
+  <exec_depend>iana_pty_device</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
@@ -20,6 +21,7 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>python3-serial</exec_depend>
 
+  <test_depend>iana_pty_device</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -12,6 +12,7 @@
   <build_depend>rospy</build_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>iana_sim</exec_depend>
+  <exec_depend>iana_pty_device</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
@@ -19,6 +20,7 @@
   <exec_depend>python3-serial</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 
+  <test_depend>iana_pty_device</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>

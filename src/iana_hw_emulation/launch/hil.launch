@@ -5,7 +5,8 @@
        RPLidar A1 on a pty scanning the same world from the simulator's true pose, and the zoom camera as an
        HTTP MJPEG camera on 127.0.0.1 serving the simulator's zoom image. hardware.launch then runs the real
        drivers on kobuki_link, rplidar_link and zoom_camera_url. The wide camera has no emulator (a V4L2
-       loopback device needs a kernel module): the simulator's image is relayed onto wide_camera/*. -->
+       loopback device needs a kernel module): the simulator's image is relayed onto wide_camera/*, restamped.
+       The simulated head follows the robot's joint_states (the pan/tilt driver's). -->
   <arg name="world" default="test_room" doc="iana_sim world for the physics and the lidar"/>
   <arg name="seed" default="0" doc="seed of the simulator's noise"/>
   <arg name="cameras" default="true" doc="false: no camera rendering, no camera emulation (lidar-only runs)"/>
@@ -25,6 +26,11 @@
       <param name="ground_truth_rate" value="50.0"/>   <!-- Hz: the emulated encoders need every 20 ms step -->
       <param name="wide_camera/enabled" value="$(arg cameras)"/>
       <param name="zoom_camera/enabled" value="$(arg cameras)"/>
+      <!-- the head is hardware too: its cameras follow pan_joint/tilt_joint of the robot's joint_states
+           (iana_camera_pan_tilt's driver: the firmware in simavr, or a real Arduino), not a model of its own
+           listening in hil_sim/ where no one commands it -->
+      <param name="head_source" value="joint_states"/>
+      <remap from="joint_states" to="/joint_states"/>
       <remap from="/tf" to="/hil_sim/tf"/>
       <remap from="/tf_static" to="/hil_sim/tf_static"/>
     </node>
@@ -47,7 +53,14 @@
       <arg name="image_topic" value="hil_sim/zoom_camera/image_raw"/>
       <arg name="port" value="$(arg zoom_camera_port)"/>
     </include>
-    <node pkg="topic_tools" type="relay" name="wide_camera_image_relay" args="hil_sim/wide_camera/image_raw wide_camera/image_raw"/>
-    <node pkg="topic_tools" type="relay" name="wide_camera_info_relay" args="hil_sim/wide_camera/camera_info wide_camera/camera_info"/>
+    <!-- the simulator stamps in its own time (seconds since its start), the drivers and TF in wall time: the
+         relay stamps each frame and its camera_info once on arrival, as a camera driver does at capture -->
+    <node pkg="iana_hw_emulation" type="camera_relay" name="wide_camera_relay">
+      <rosparam file="$(find iana_hw_emulation)/config/camera_relay.yaml" command="load"/>
+      <remap from="in/image_raw" to="hil_sim/wide_camera/image_raw"/>
+      <remap from="in/camera_info" to="hil_sim/wide_camera/camera_info"/>
+      <remap from="out/image_raw" to="wide_camera/image_raw"/>
+      <remap from="out/camera_info" to="wide_camera/camera_info"/>
+    </node>
   </group>
 </launch>

@@ -120,3 +120,24 @@ def test_odometry_noise_drifts_like_the_simulator(tmp_path):
     # slip: not exact, but within a few sigma (0.01 m * sqrt(3 m) per wheel) of the true 3 m
     assert travelled != pytest.approx(math.hypot(pose.x, pose.y), abs=1e-4)
     assert travelled == pytest.approx(math.hypot(pose.x, pose.y), abs=0.06)
+
+
+def test_external_physics_stamps_packets_with_the_pose_time(tmp_path):
+    """True poses arrive asynchronously to the 50 Hz feedback (here 0, 1 or 2 simulator steps per frame): the
+    driver's velocity must stay the true 0.3 m/s, not jump between 0, 0.3 and 0.6 m/s."""
+    from iana_sim.kinematics import Pose2D, integrate_arc
+    emu = KobukiEmulator(str(tmp_path / 'kobuki'), seed=4, gyro_noise_deg=0.0)
+    odo, finder = KobukiOdometry(), p.PacketFinder()
+    pose, speeds = Pose2D(), []
+    for k in range(150):
+        for _ in range((0, 1, 2, 1)[k % 4]):
+            pose = integrate_arc(pose, 0.3, 0.0, 0.02)
+            emu.set_true_pose(pose.x, pose.y, pose.yaw, 0.02)
+        emu.step(0.02)
+        for payload in finder.feed(emu.feedback_frame()):
+            fb = p.decode_feedback(payload)
+            speeds.append(odo.update(fb.core, fb.inertial).v)
+    assert len(speeds) == 150
+    assert max(speeds[5:]) == pytest.approx(0.3, abs=0.03)
+    assert min(speeds[5:]) == pytest.approx(0.3, abs=0.03)
+    assert odo.state.x == pytest.approx(pose.x, abs=0.01)

@@ -8,14 +8,11 @@ simulator then owns walls and contacts); the emulator turns that motion into enc
 Those measurements err like iana_sim's own odometry (iana_sim.odometry.OdometryConfig: wheel slip, a gyro scale
 error, gyro noise) when `odometry_noise` is given, so a hardware-in-the-loop run drifts as a simulated one does."""
 import math
-import os
-import pty
 import random
 import threading
-import time
-import tty
 
 from iana_sim.kinematics import DiffDrive, KobukiConfig, Pose2D, integrate_arc
+from iana_pty_device.pty_device import PtyDevice
 from iana_sim.odometry import OdometryConfig
 
 from iana_kobuki import protocol as p
@@ -41,6 +38,7 @@ class KobukiEmulator:
         self.wheel_cmd = (0.0, 0.0)          # m/s left, right
         self.ticks = [0.0, 0.0]              # exact wheel travel in ticks (float, wraps on encode)
         self.clock_ms = self.rng.randrange(65536)
+        self._truth_ms = float(self.clock_ms)   # external physics: the clock at the newest true pose
         self.bumper = self.wheel_drop = self.cliff = 0
         self.finder = p.PacketFinder()
         self.commands_received = 0
@@ -48,32 +46,12 @@ class KobukiEmulator:
         self._pending_extra = 0
         self._corrupt = 0
         self._drop = 0
-        self._offline_until = 0.0
         self._lock = threading.Lock()
-        self._master = self._slave = None
-        self._running = False
-        self._thread = None
+        # unplugged, the base still moves (and its clock runs) under the last command
+        self.device = PtyDevice(link_path, FEEDBACK_PERIOD, self._tick,
+                                offline_tick=lambda: self.step(FEEDBACK_PERIOD), on_reconnect=self._reconnected)
         self.external = False   # True: set_true_pose() moves the base, step() only advances the clock
         self._gyro_rate = 0.0
-
-    # ------------------------------------------------------------ pty
-    def _open(self):
-        self._master, self._slave = pty.openpty()
-        tty.setraw(self._slave)   # no echo, no newline translation: a raw serial line
-        os.set_blocking(self._master, False)
-        tmp = self.link_path + '.tmp'
-        if os.path.lexists(tmp):
-            os.unlink(tmp)
-        os.symlink(os.ttyname(self._slave), tmp)
-        os.replace(tmp, self.link_path)
-
-    def _close(self):
-        if os.path.lexists(self.link_path):
-            os.unlink(self.link_path)
-        for fd in (self._master, self._slave):
-            if fd is not None:
-                os.close(fd)
-        self._master = self._slave = None
 
     # ------------------------------------------------------------ faults
     def corrupt_checksums(self, n):
@@ -88,8 +66,7 @@ class KobukiEmulator:
 
     def disconnect(self, seconds):
         """The device vanishes (pty closed, link removed) and reappears as a new pty after `seconds`."""
-        with self._lock:
-            self._offline_until = time.monotonic() + float(seconds)
+        self.device.disconnect(seconds)
 
     # ------------------------------------------------------------ physics and protocol
     def handle_payload(self, payload):
@@ -137,13 +114,19 @@ class KobukiEmulator:
             gyro = self._measure(ds - dyaw * half, ds + dyaw * half, dyaw, dt or FEEDBACK_PERIOD)
             if dt:
                 self._gyro_rate = gyro / dt
+                self._truth_ms += 1000.0 * dt
             self.pose = Pose2D(x, y, yaw)
 
     def step(self, dt):
         """Advances the base by dt seconds under the last BaseControl (no firmware watchdog: whether
         the real firmware has one is undocumented)."""
         if self.external:
-            self.clock_ms = (self.clock_ms + int(round(dt * 1000))) & 0xFFFF
+            # The firmware stamps each packet with the time its encoders were read. Here they hold the motion up
+            # to the newest true pose, which arrives asynchronously (a frame may carry 0, 1 or 2 simulator steps):
+            # stamped with the tick's 20 ms instead, the driver's velocity spiked to 2x and 0 (move_base's DWA
+            # then sampled speeds above its max_vel_x). So the packet carries the clock of that pose.
+            with self._lock:
+                self.clock_ms = int(round(self._truth_ms)) & 0xFFFF
             return
         left, right = self.wheel_cmd
         b = self.drive.config.wheel_separation
@@ -192,50 +175,16 @@ class KobukiEmulator:
 
     # ------------------------------------------------------------ loop
     def start(self):
-        self._open()
-        self._running = True
-        self._thread = threading.Thread(target=self._run, daemon=True)
-        self._thread.start()
+        self.device.start()
 
     def stop(self):
-        self._running = False
-        if self._thread:
-            self._thread.join(2.0)
-        self._close()
+        self.device.stop()
 
-    def _run(self):
-        next_t = time.monotonic()
-        while self._running:
-            now = time.monotonic()
-            if now < next_t:
-                time.sleep(next_t - now)
-            next_t += FEEDBACK_PERIOD
-            if next_t < time.monotonic() - 1.0:   # fell far behind (suspended): do not burst
-                next_t = time.monotonic()
-            with self._lock:
-                offline = time.monotonic() < self._offline_until
-            if offline:
-                if self._master is not None:
-                    self._close()
-                self.step(FEEDBACK_PERIOD)
-                continue
-            if self._master is None:
-                self._open()
-                self.finder = p.PacketFinder()
-            self._read_commands()
-            self.step(FEEDBACK_PERIOD)
-            try:
-                os.write(self._master, self.feedback_frame())
-            except (BlockingIOError, OSError):
-                pass   # nobody reading: the output buffer is full, the frame is lost like on a wire
+    def _tick(self, port):
+        for payload in self.finder.feed(port.read()):
+            self.handle_payload(payload)
+        self.step(FEEDBACK_PERIOD)
+        port.write(self.feedback_frame())
 
-    def _read_commands(self):
-        while True:
-            try:
-                data = os.read(self._master, 4096)
-            except (BlockingIOError, OSError):
-                return
-            if not data:
-                return
-            for payload in self.finder.feed(data):
-                self.handle_payload(payload)
+    def _reconnected(self):
+        self.finder = p.PacketFinder()

@@ -5,14 +5,12 @@ bytes, a stalled motor, a protection stop (health error until RESET), a disconne
 A pty has no modem lines, so the host's DTR (motor on/off on the real USB adapter) cannot reach the
 emulator; the emulated motor runs unless a stall is injected."""
 import math
-import os
-import pty
 import random
 import threading
 import time
-import tty
 
 import numpy as np
+from iana_pty_device.pty_device import PtyDevice
 from iana_sim.lidar import Lidar, LidarConfig
 from iana_sim.world_loader import load_world
 from iana_sim.world_state import WorldState
@@ -49,7 +47,6 @@ class RplidarEmulator:
         self.scanning = False
         self.stalled = False
         self._garbage = 0
-        self._offline_until = 0.0
         self.requests = []
         self.parser = p.RequestParser()
         self.angle = 0.0
@@ -57,8 +54,7 @@ class RplidarEmulator:
         self._chunk_has_start = False
         self.revolution_writes = []   # wall time after each write that carried a start flag (latency benchmark)
         self._lock = threading.Lock()
-        self._master = self._slave = None
-        self._running = False
+        self.device = PtyDevice(link_path, WRITE_PERIOD, self._tick, on_reconnect=self._reconnected)
 
     def truth(self):
         """True ranges [m] indexed by lidar angle in tenths of a degree (0 = no return within range)."""
@@ -98,8 +94,8 @@ class RplidarEmulator:
         self.scanning = False
 
     def disconnect(self, seconds):
-        with self._lock:
-            self._offline_until = time.monotonic() + float(seconds)
+        """The device vanishes (pty closed, link removed) and reappears as a new pty after `seconds`."""
+        self.device.disconnect(seconds)
 
     # ------------------------------------------------------------ protocol
     def handle_request(self, cmd, payload):
@@ -154,67 +150,22 @@ class RplidarEmulator:
         return bytes(out)
 
     # ------------------------------------------------------------ pty loop
-    def _open(self):
-        self._master, self._slave = pty.openpty()
-        tty.setraw(self._slave)
-        os.set_blocking(self._master, False)
-        tmp = self.link_path + '.tmp'
-        if os.path.lexists(tmp):
-            os.unlink(tmp)
-        os.symlink(os.ttyname(self._slave), tmp)
-        os.replace(tmp, self.link_path)
-        self.parser = p.RequestParser()
-
-    def _close(self):
-        if os.path.lexists(self.link_path):
-            os.unlink(self.link_path)
-        for fd in (self._master, self._slave):
-            if fd is not None:
-                os.close(fd)
-        self._master = self._slave = None
-        self.scanning = False
-
     def start(self):
-        self._open()
-        self._running = True
-        self._thread = threading.Thread(target=self._run, daemon=True)
-        self._thread.start()
+        self.device.start()
 
     def stop(self):
-        self._running = False
-        self._thread.join(2.0)
-        self._close()
+        self.device.stop()
 
-    def _run(self):
-        next_t = time.monotonic()
-        while self._running:
-            now = time.monotonic()
-            if now < next_t:
-                time.sleep(next_t - now)
-            next_t += WRITE_PERIOD
-            if next_t < time.monotonic() - 1.0:
-                next_t = time.monotonic()
-            with self._lock:
-                offline = time.monotonic() < self._offline_until
-            if offline:
-                if self._master is not None:
-                    self._close()
-                continue
-            if self._master is None:
-                self._open()
-            out = b''
-            try:
-                data = os.read(self._master, 4096)
-            except (BlockingIOError, OSError):
-                data = b''
-            for cmd, payload in self.parser.feed(data):
-                out += self.handle_request(cmd, payload)
-            self._chunk_has_start = False
-            out += self.nodes_for(WRITE_PERIOD)
-            if out:
-                try:
-                    os.write(self._master, out)
-                    if self._chunk_has_start:
-                        self.revolution_writes = self.revolution_writes[-999:] + [time.time()]
-                except (BlockingIOError, OSError):
-                    pass
+    def _tick(self, port):
+        out = b''
+        for cmd, payload in self.parser.feed(port.read()):
+            out += self.handle_request(cmd, payload)
+        self._chunk_has_start = False
+        out += self.nodes_for(WRITE_PERIOD)
+        if out and port.write(out) and self._chunk_has_start:
+            self.revolution_writes = self.revolution_writes[-999:] + [time.time()]
+
+    def _reconnected(self):
+        # a replugged A1 has lost its scan state and the host starts over
+        self.parser = p.RequestParser()
+        self.scanning = False
