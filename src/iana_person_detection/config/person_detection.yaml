@@ -19,9 +19,11 @@ track_search_max_age: 0.5       # s; tracks seen this recently are searched arou
 min_face_size: 40               # px (full resolution); smaller boxes are not embedded (too little detail)
 ignore_images_older_than: 1.0   # s; older frames are dropped unprocessed (buffered frames would lag behind)
 match_threshold: 0.5            # mean Euclidean distance of a track's frames to a person mean: known if <= (benchmark: open set)
-min_track_frames: 5             # frames averaged before a face is called known/unknown (entered debounce)
+min_track_frames: 3             # frames after which a face is always called known/unknown (entered debounce): each frame
+                                # costs a ~125 ms embedding, 3 frames fit the 0.5 s greeting (benchmark: 100 % known named,
+                                # 0 % strangers named at 3 frames, as at 5)
 early_known_frames: 2           # a clear known face is named after this many frames (0 = wait for min_track_frames):
-early_known_distance: 0.40      # ... if its mean frame distance is <= this (benchmark: 90 % of known tracks, no stranger below 0.52)
+early_known_distance: 0.45      # ... if its mean frame distance is <= this (benchmark: 98.6 % of known tracks, no stranger below 0.525)
 early_unknown_frames: 2         # a clear stranger is reported after this many frames (0 = wait):
 early_unknown_distance: 0.55    # ... if the mean distance to everybody is >= this (benchmark: 97 % of strangers at 2 frames;
                                 # no known track's 2-frame mean above 0.515, so none declared unknown)

@@ -241,8 +241,10 @@ def main():
         print("| %s | %.2f / %.2f | %.2f | %d / %d | %.2f / %.2f | %d / %d | %d / %d | %d |" % (
             name, np.median(k[:, 0]), k[:, 0].max(), np.median(k[:, 1]), right, len(k),
             np.median(u[:, 0]), u[:, 0].max(), named, len(u), np.median(k[:, 2]), np.median(u[:, 2]), dropped))
-        trial_lines.append("%s: known %s; unknown %s" % (name, " ".join("%.2f" % v for v in sorted(k[:, 0])),
-                                                            " ".join("%.2f" % v for v in sorted(u[:, 0]))))
+        # latency (faces embedded until the decision) of every trial, sorted by latency
+        trial_lines.append("%s: known %s; unknown %s" % (
+            name, " ".join("%.2f(%d)" % (v, e) for v, _, e in sorted(map(tuple, k))),
+            " ".join("%.2f(%d)" % (v, e) for v, _, e in sorted(map(tuple, u)))))
         stage_lines.append("| %s | %s |" % (name, " | ".join(
             "%.1f (%d)" % (1000 * np.mean(stage_cpu[key]), len(stage_cpu[key])) if stage_cpu.get(key) else "-"
             for key in ("full detection", "tracked detection", "embedding per face", "tracking"))))

@@ -101,11 +101,14 @@ def open_set(args, index, emb, found):
     genuine_update, impostor_update = {}, {}
     two_frame = {True: [], False: []}   # known track?: 2-frame mean distances
     # The tracker's rule frame by frame (decide_track, early decisions included): outcome and frame count.
-    rules = {"early (default)": DecisionRule(), "none early": DecisionRule(early_known_frames=0, early_unknown_frames=0),
+    rules = {"default: known at 2 <= 0.45, unknown at 2 >= 0.55, always decided at 3": DecisionRule(), "none early": DecisionRule(early_known_frames=0, early_unknown_frames=0),
              "known at 2 <= 0.45": DecisionRule(early_known_distance=0.45),
-             "unknown at 2 >= 0.60": DecisionRule(early_unknown_frames=2),
+             "unknown at 2 >= 0.60": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.60),
              "unknown at 2 >= 0.58": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.58),
-             "unknown at 2 >= 0.55": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.55)}
+             "unknown at 2 >= 0.55": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.55),
+             "known at 2 <= 0.40, always decided at 3": DecisionRule(min_frames=3, early_known_distance=0.40),
+             "known at 2 <= 0.45, always decided at 5": DecisionRule(min_frames=5, early_known_distance=0.45),
+             "session-2 default (known at 2 <= 0.40, decided at 5)": DecisionRule(min_frames=5, early_known_distance=0.40)}
     sequential = {name: {"known": np.zeros(3), "unknown": 0, "frames_known": [], "frames_unknown": []}
                   for name in rules}
     for split in range(args.splits):
@@ -184,13 +187,13 @@ def open_set(args, index, emb, found):
     print()
     print("## The tracker's rule applied frame by frame (decide_track), frames needed to decide")
     print("| rule | known: correct / wrong name / unknown | unknown tracks named | frames to decide, known tracks: "
-          "mean / share decided at 2 | unknown tracks: mean / share at 2 / share at 3 |")
+          "mean / share decided at 2 / at 3 | unknown tracks: mean / share at 2 / share at 3 |")
     print("|---|---|---|---|---|")
     for name, r in sequential.items():
         fk, fu = np.array(r["frames_known"]), np.array(r["frames_unknown"])
-        print("| %s | %.1f / %.1f / %.1f %% | %.2f %% | %.2f / %.1f %% | %.2f / %.1f / %.1f %% |" % (
+        print("| %s | %.1f / %.1f / %.1f %% | %.2f %% | %.2f / %.1f / %.1f %% | %.2f / %.1f / %.1f %% |" % (
             name, *(100 * r["known"] / n_known_tracks), 100 * r["unknown"] / n_unknown_tracks,
-            fk.mean(), 100 * np.mean(fk <= 2), fu.mean(), 100 * np.mean(fu <= 2), 100 * np.mean(fu <= 3)))
+            fk.mean(), 100 * np.mean(fk <= 2), 100 * np.mean(fk <= 3), fu.mean(), 100 * np.mean(fu <= 2), 100 * np.mean(fu <= 3)))
     known2, unknown2 = np.array(two_frame[True]), np.array(two_frame[False])
     print("2-frame mean distance to the nearest person: known tracks max %.3f (99.9th pct %.3f), "
           "unknown tracks min %.3f (0.1th pct %.3f)" % (known2.max(), np.percentile(known2, 99.9),

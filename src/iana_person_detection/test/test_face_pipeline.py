@@ -138,7 +138,8 @@ def test_missing_models_and_unknown_detector_raise_clear_errors(tmp_path):
 def test_recognised_face_standing_still_is_not_embedded_every_frame(embeddings, embedder):
     gallery = Gallery([KnownPerson(4, "Kofi", embeddings["Kofi_Annan"][:5])])
     config = PipelineConfig(detector=DetectorConfig(scale_factor=0.5, hog_upsample=0),
-                            tracker=TrackerConfig(reembed_interval_sec=0.5, early_known_frames=0))
+                            tracker=TrackerConfig(reembed_interval_sec=0.5, early_known_frames=0,
+                                                  min_track_frames=5))
     pipeline = PersonDetectionPipeline(config, gallery, embedder=embedder)
     frame = frame_with(lfw_images("Kofi_Annan")[5], 400, 100)
     results = [pipeline.process(frame, stamp=0.1 * k) for k in range(15)]

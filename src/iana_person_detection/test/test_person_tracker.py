@@ -116,7 +116,7 @@ def test_unknown_at_two_frames_reports_a_clear_stranger_early_and_a_close_one_la
     # ~0.52 from Alice's mean: not Alice (> 0.5), but too close for an early decision.
     near = [(ALICE + unit(1700 + i, 0.50)).astype(np.float32) for i in range(8)]
     k, event = first_event(PersonTracker(config, gallery()), near)
-    assert k == 4 and event.person is None and 0.5 < event.distance < 0.55
+    assert k == config.min_track_frames - 1 == 2 and event.person is None and 0.5 < event.distance < 0.55
 
 
 def test_nobody_is_decided_before_the_gallery_is_loaded():
@@ -188,3 +188,46 @@ def test_leave_clock_follows_image_stamps_while_frames_come_and_the_clock_when_t
     assert tracker.expire(leave_clock(97.0, 96.0, 94.0, 5.0)[0]) == []     # last frame at 94 s still recent
     [left] = tracker.expire(leave_clock(102.0, 96.0, 94.0, 5.0)[0])        # nothing processed for 6 s
     assert left.person.name == "Alice"
+
+
+def test_person_enrolled_while_in_view_is_named_at_the_next_embedding():
+    # Carol is in view, unknown; then she is enrolled (the gallery reloaded with her).
+    carol = unit(4)
+    tracker = PersonTracker(TrackerConfig(), gallery())
+    events = []
+    for k in range(3):
+        events += tracker.observe(0.1 * k, [frame(carol, 1800 + k)])[1]
+    [unknown] = events
+    assert unknown.person is None
+    assert tracker.take_relabelled() == []
+    # An unchanged reload (same people, same vectors) re-decides nothing.
+    version = tracker.gallery.version
+    tracker.gallery.replace_all(gallery().persons())
+    assert tracker.gallery.version == version
+    enrolled = gallery().persons() + [KnownPerson(11, "Carol", np.vstack([frame(carol, 1900 + i) for i in range(5)]))]
+    tracker.gallery.replace_all(enrolled)
+    assert tracker.gallery.version == version + 1
+    ids, [named] = tracker.observe(0.3, [frame(carol, 1803)])
+    assert named.person.name == "Carol" and named.track_id == unknown.track_id == ids[0]
+    [left] = tracker.take_relabelled()
+    assert left.track_id == unknown.track_id and left.person is None
+    # Once: further frames neither re-announce her nor report the unknown track again.
+    for k in range(4, 8):
+        assert tracker.observe(0.1 * k, [frame(carol, 1800 + k)])[1] == []
+    assert tracker.take_relabelled() == []
+    # When she leaves, it is Carol who leaves.
+    [gone] = tracker.expire(20.0)
+    assert gone.person.name == "Carol"
+
+
+def test_stranger_stays_unknown_when_somebody_else_is_enrolled():
+    tracker = PersonTracker(TrackerConfig(), gallery())
+    events = []
+    for k in range(3):
+        events += tracker.observe(0.1 * k, [frame(STRANGER, 2000 + k)])[1]
+    assert [e.person for e in events] == [None]
+    carol = unit(4)
+    tracker.gallery.replace_all(gallery().persons() + [KnownPerson(11, "Carol", np.vstack([frame(carol, 2100)]))])
+    for k in range(3, 8):
+        assert tracker.observe(0.1 * k, [frame(STRANGER, 2000 + k)])[1] == []
+    assert tracker.take_relabelled() == []

@@ -3,8 +3,13 @@
 A face seen in a new frame continues the track whose recent mean embedding is nearest (within
 same_track_distance); otherwise it starts a pending track. The track's frames are matched against
 the gallery (face_matching.decide_track): after min_track_frames sightings, or earlier when the case
-is clear (early_* parameters), the track becomes known or unknown once and emits "entered". A decided track that is not seen for leave_timeout_sec emits "left"; a pending track
-that disappears is dropped silently, so a face glimpsed for a frame or two greets nobody.
+is clear (early_* parameters), the track becomes known or unknown and emits "entered". A decided track
+that is not seen for leave_timeout_sec emits "left"; a pending track that disappears is dropped
+silently, so a face glimpsed for a frame or two greets nobody.
+
+An unknown track is decided again at its next embedding after the gallery has changed (somebody was
+enrolled, typically the very person in view after IANA asked for their name): if it now matches a
+person by the same rule, the tracker reports the unknown person as left and the known one as entered.
 """
 
 from dataclasses import dataclass, field
@@ -22,9 +27,9 @@ class TrackerConfig:
     """Tracker parameters (times in seconds of the image stamps)."""
 
     match_threshold: float = 0.5          # mean frame distance to a person mean, see face_matching
-    min_track_frames: int = 5             # frames averaged before deciding known / unknown
+    min_track_frames: int = 3             # frames averaged before deciding known / unknown
     early_known_frames: int = 2           # a clear known face is decided after this many frames (0: never early)
-    early_known_distance: float = 0.40    # ... when its mean frame distance is at most this
+    early_known_distance: float = 0.45    # ... when its mean frame distance is at most this
     early_unknown_frames: int = 2         # a clear stranger is decided after this many frames (0: never early)
     early_unknown_distance: float = 0.55  # ... when the mean distance to everybody is at least this
     same_track_distance: float = 0.6      # a frame continues a track within this distance
@@ -51,6 +56,7 @@ class Track:
     last_box: Optional[Tuple[int, int, int, int]] = None
     last_embedded: float = float("-inf")
     distance: float = float("inf")
+    gallery_version: int = -1     # gallery version the track's decision was made against
 
     def recent_mean(self, window: int) -> np.ndarray:
         return np.mean(self.embeddings[-window:], axis=0)
@@ -100,6 +106,7 @@ class PersonTracker:
         self._next_id = 1
         self._last_update: Dict[int, float] = {}
         self._pending_updates: List[FeatureUpdate] = []
+        self._relabelled: List[PersonLeft] = []
 
     @property
     def tracks(self) -> List[Track]:
@@ -132,6 +139,10 @@ class PersonTracker:
             track_ids.append(track.id)
             if track.state == PENDING:
                 event = self._maybe_decide(track, stamp, index)
+                if event is not None:
+                    events.append(event)
+            elif track.state == UNKNOWN and track.gallery_version != self.gallery.version:
+                event = self._maybe_redecide(track, stamp, index)
                 if event is not None:
                     events.append(event)
             elif track.state == KNOWN:
@@ -179,6 +190,11 @@ class PersonTracker:
                 events.append(PersonLeft(track.id, track.person, track.last_seen))
         return events
 
+    def take_relabelled(self) -> List[PersonLeft]:
+        """"Left" events of unknown tracks that were named since the last call (see _maybe_redecide)."""
+        events, self._relabelled = self._relabelled, []
+        return events
+
     def take_feature_updates(self) -> List[FeatureUpdate]:
         """The learnt vectors since the last call (to be written to the store)."""
         updates, self._pending_updates = self._pending_updates, []
@@ -211,19 +227,34 @@ class PersonTracker:
     def _maybe_decide(self, track: Track, stamp: float, index: int) -> Optional[PersonEntered]:
         if not self.gallery_ready:
             return None
-        c = self.config
-        rule = DecisionRule(c.match_threshold, c.min_track_frames, c.early_known_frames,
-                            c.early_known_distance, c.early_unknown_frames, c.early_unknown_distance)
-        state, person, distance = decide_track(self.gallery, np.vstack(track.embeddings), rule)
+        state, person, distance = decide_track(self.gallery, np.vstack(track.embeddings), self._rule())
         if state is None:
             track.distance = distance
             return None
         track.state = KNOWN if state == "known" else UNKNOWN
         track.person = person
         track.distance = distance
+        track.gallery_version = self.gallery.version
         if person is not None:
             # The decision itself counts as the first update opportunity, not as an update.
             self._last_update.setdefault(person.id, stamp)
+        return PersonEntered(track.id, person, stamp, index, np.vstack(track.embeddings), distance)
+
+    def _rule(self) -> DecisionRule:
+        c = self.config
+        return DecisionRule(c.match_threshold, c.min_track_frames, c.early_known_frames,
+                            c.early_known_distance, c.early_unknown_frames, c.early_unknown_distance)
+
+    def _maybe_redecide(self, track: Track, stamp: float, index: int) -> Optional[PersonEntered]:
+        """An unknown track against a changed gallery: named by the same rule as a pending track (over
+        all its frames, up to max_track_vectors), otherwise it stays unknown until the next change."""
+        track.gallery_version = self.gallery.version
+        state, person, distance = decide_track(self.gallery, np.vstack(track.embeddings), self._rule())
+        if state != "known":
+            return None
+        self._relabelled.append(PersonLeft(track.id, None, stamp))
+        track.state, track.person, track.distance = KNOWN, person, distance
+        self._last_update.setdefault(person.id, stamp)
         return PersonEntered(track.id, person, stamp, index, np.vstack(track.embeddings), distance)
 
     def _maybe_learn(self, track: Track, embedding: np.ndarray, stamp: float) -> None:

@@ -42,6 +42,7 @@ class FrameResult:
     faces: List[FaceBox] = field(default_factory=list)
     track_ids: List[int] = field(default_factory=list)
     entered: List[PersonEntered] = field(default_factory=list)
+    relabelled: List[PersonLeft] = field(default_factory=list)     # unknown tracks now named (in entered)
     previews: Dict[int, np.ndarray] = field(default_factory=dict)   # track id -> RGB crop
     timings: Dict[str, float] = field(default_factory=dict)        # stage -> seconds (wall)
     cpu_timings: Dict[str, float] = field(default_factory=dict)    # stage -> seconds (CPU of this thread)
@@ -94,6 +95,7 @@ class PersonDetectionPipeline:
         for k, track_id in zip(fresh, fresh_ids):
             track_ids[k] = track_id
         result.faces, result.track_ids, result.entered = boxes, track_ids, entered
+        result.relabelled = self.tracker.take_relabelled()
         result.embedded = len(fresh)
         for event in entered:
             result.previews[event.track_id] = crop_with_margin(

@@ -109,6 +109,22 @@ class PersonEventsTest(unittest.TestCase):
                            lambda m: m.person_id == unknown.person_id)
         with self.cond:
             self.assertEqual(len(self.received["iana/person_detection/known/entered"]), 1)
+        # Enrolled while in view (IANA asks a stranger's name): the open unknown track is re-decided
+        # when the gallery changes, without the person having to leave and come back.
+        chirac = lfw_images("Jacques_Chirac")
+        chirac_frames = [frame_with(img, 450, 120, seed=20 + k) for k, img in enumerate(chirac[3:])]
+        stranger = self.publish_until(chirac_frames, "iana/person_detection/unknown/entered", 90,
+                                      lambda m: m.person_id != unknown.person_id)
+        enrol = [embedder.embed(img, max(detect_faces(hog, img, config), key=lambda b: b.width))
+                 for img in chirac[:3]]
+        added = add(name="Jacques Chirac", face_vectors=[FaceVector(vector=v.tolist()) for v in enrol])
+        self.assertTrue(added.success, added.message)
+        named = self.publish_until(chirac_frames, "iana/person_detection/known/entered", 60,
+                                   lambda m: m.person.id == added.person.id)
+        self.assertEqual(named.person.name, "Jacques Chirac")
+        # The stranger's track is reported gone (a known track would leave on known/left).
+        self.publish_until([], "iana/person_detection/unknown/left", 5,
+                           lambda m: m.person_id == stranger.person_id)
 
 
 if __name__ == "__main__":
