@@ -23,6 +23,7 @@ add_library(${PROJECT_NAME}_core
   src/costmap/layered_costmap.cpp
   src/planning/dwa_planner.cpp
   src/planning/global_planner.cpp
+  src/planning/moving_obstacles.cpp
   src/recovery/recovery_sequence.cpp)
 
 add_executable(move_base src/ros/costmap_ros.cpp src/ros/move_base_node.cpp src/ros/move_base_ros.cpp)
@@ -44,7 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${_t}_test src/costmap/${_t}_test.cpp test/gtest_main.cpp)
     target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
   endforeach()
-  foreach(_t global_planner dwa_planner)
+  foreach(_t global_planner dwa_planner moving_obstacles)
     catkin_add_gtest(${_t}_test src/planning/${_t}_test.cpp test/gtest_main.cpp)
     target_link_libraries(${_t}_test ${PROJECT_NAME}_core)
   endforeach()

@@ -20,3 +20,12 @@ DWAPlannerROS:
   xy_goal_tolerance: 0.05      # [m] issue target <= 0.10 m (thesis 0.15 plus odometry error measured up to 0.24 m)
   yaw_goal_tolerance: 0.15     # [rad] turtlebot 0.3 (17 deg) is visibly crooked; 0.15 = 8.6 deg
   trans_stopped_vel: 0.05      # [m/s] below this the robot counts as stopped before turning to the goal yaw
+  # Walking people (moving_obstacles tracker below): an arc that meets a mover's predicted disc within sim_time
+  # is rejected; the arc's end pays mover_scale per metre of gap below mover_comfort to the mover's lane (where it
+  # walks within mover_horizon). The simulator's people, like many real ones, never give way: a robot that only
+  # avoids the time-coincident contact slows down in the lane and is walked into (gtest
+  # DwaWithPredictionGivesWayToAPersonWalkingTowardsTheRobot); scoring the lane makes it step aside early.
+  mover_clearance: 0.10        # [m] margin between the robot's and the person's disc along an arc
+  mover_horizon: 4.0           # [s] length of a mover's lane: 3.6 m at 0.9 m/s, about the lidar's tracking range
+  mover_comfort: 0.6           # [m] lane gaps below this are penalised
+  mover_scale: 200.0           # [1/m] >> path_distance_bias (32): stepping 0.5 m aside is cheap against a lane

@@ -21,3 +21,17 @@ scan_timeout: 0.5          # [s] 3.5 scans of the 7 Hz RPLidar missing: the robo
 scan_abort_timeout: 10.0   # [s] the lidar stayed silent: abort the goal
 map_timeout: 30.0          # [s] a goal waits this long for the first map before it is aborted
 tf_timeout: 5.0            # [s] no robot pose from TF for this long aborts the goal
+# Short-horizon tracking of scan clusters (walking people) for the local planner, see DWAPlannerROS/mover_*.
+moving_obstacles:
+  enabled: true
+  cluster_gap: 0.15          # [m] consecutive echoes closer than this form one cluster
+  max_cluster_extent: 0.9    # [m] larger clusters are walls or furniture (a person is 0.4-0.6 m)
+  max_range: 5.0             # [m] farther, 1 deg beams are 9 cm apart and bodies break up or merge with walls
+  max_speed: 2.0             # [m/s] association gate (a brisk walk is 1.5 m/s)
+  history: 0.8               # [s] centroids the velocity is fitted over (6 scans at 7 Hz)
+  min_speed: 0.3             # [m/s] slower tracks are static: centroid jitter of boxes seen from a moving robot
+  max_missing: 0.5           # [s] a track unseen for longer is dropped
+  min_radius: 0.2            # [m] a person seen from one side shows only part of the body
+  # [s] while every free arc meets a walking person the robot stands and waits (no recoveries: a rotate
+  # recovery would turn it in the person's way); after this long the normal patience/recoveries take over.
+  wait_timeout: 20.0

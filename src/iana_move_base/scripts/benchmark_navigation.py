@@ -25,7 +25,14 @@ from iana_msgs.msg import BumperEvent
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid
 
+try:  # the simulator's people move as a pure function of sim time: contacts with them are found geometrically
+    from iana_sim.people import PersonTrack
+    from iana_sim.world_loader import load_world
+except ImportError:
+    PersonTrack = load_world = None
+
 ROBOT_RADIUS = 0.18     # [m] Kobuki: the shortest path keeps the robot's centre this far from walls
+CONTACT_GAP = 0.01      # [m] robot-person gap counted as a contact
 GOAL_CLEARANCE = 0.35   # [m] random goals keep this from obstacles: a reachable pose for the whole robot
 
 
@@ -126,6 +133,8 @@ def main():
     ap.add_argument('--timeout', type=float, default=150.0, help='[s] sim time per goal')
     ap.add_argument('--label', default='')
     ap.add_argument('--out', default='')
+    ap.add_argument('--world', default='', help='iana_sim world (name or file): contacts with its people are '
+                    'counted from their true poses, in every direction (the bumpers cover only the front)')
     args = ap.parse_args(rospy.myargv()[1:])
     rospy.init_node('benchmark_navigation')
     rng = random.Random(args.seed)
@@ -134,11 +143,61 @@ def main():
     # Contacts are split by what the robot was doing: "driving" (a non-zero command within the last 0.3 s,
     # the robot's fault) or "stopped" (a walking person ran into the standing robot; the simulator's people do
     # not avoid it).
-    state = {'pose': None, 'travelled': 0.0, 'bumps': 0, 'bumps_stopped': 0, 'last_motion_cmd': rospy.Time(0)}
+    state = {'pose': None, 'travelled': 0.0, 'bumps': 0, 'bumps_stopped': 0, 'last_motion_cmd': rospy.Time(0),
+             'last_cmd': [0.0, 0.0]}
+
+    tracks = []
+    world_start = (0.0, 0.0, 0.0)
+    if args.world and load_world is not None:
+        world = load_world(args.world)
+        tracks = [PersonTrack(spec) for spec in world.people]
+        world_start = tuple(world.start)
+    contacts = []          # one entry per person contact episode, with what the robot and the person did
+    touching = set()
+
+    bump_log = []
+    truth = None
+
+    def person_gaps(p, stamp):
+        gaps = []
+        for track in tracks:
+            wx, wy, _, _ = track.pose(stamp.to_sec())
+            sx, sy, syaw = world_start
+            c, sn = math.cos(-syaw), math.sin(-syaw)
+            x, y = c * (wx - sx) - sn * (wy - sy), sn * (wx - sx) + c * (wy - sy)
+            gaps.append(math.hypot(x - p.position.x, y - p.position.y) - track.spec.radius - ROBOT_RADIUS)
+        return gaps
+
+    def check_people(p, stamp):
+        t = stamp.to_sec()
+        for i, track in enumerate(tracks):
+            wx, wy, wyaw, walking = track.pose(t)
+            # World coordinates into the ground-truth frame (the robot's start pose is its origin).
+            sx, sy, syaw = world_start
+            c, sn = math.cos(-syaw), math.sin(-syaw)
+            x, y, yaw = c * (wx - sx) - sn * (wy - sy), sn * (wx - sx) + c * (wy - sy), wyaw - syaw
+            gap = math.hypot(x - p.position.x, y - p.position.y) - track.spec.radius - ROBOT_RADIUS
+            # The simulator stops a robot driving into someone just before overlap, so a touch is a gap under
+            # one centimetre (the 10 Hz truth pose samples it), not necessarily a negative one.
+            if gap < CONTACT_GAP and i not in touching:
+                touching.add(i)
+                ryaw = yaw_of(p.orientation)
+                bearing = math.atan2(y - p.position.y, x - p.position.x) - ryaw
+                contacts.append({'t': round(t, 2), 'person': track.spec.name, 'robot': [round(p.position.x, 2),
+                                 round(p.position.y, 2), round(ryaw, 2)], 'person_pose': [round(x, 2), round(y, 2),
+                                 round(yaw, 2)], 'person_walking': walking,
+                                 'bearing_in_robot': round(math.atan2(math.sin(bearing), math.cos(bearing)), 2),
+                                 'cmd_age': round((stamp - state['last_motion_cmd']).to_sec(), 2),
+                                 'last_cmd': state['last_cmd']})
+                print('CONTACT ' + json.dumps(contacts[-1]), flush=True)
+            elif gap > 3 * CONTACT_GAP:
+                touching.discard(i)
 
     def on_pose(msg):
         with lock:
             p = msg.pose
+            if tracks:
+                check_people(p, msg.header.stamp)
             if state['pose'] is not None:
                 state['travelled'] += math.hypot(p.position.x - state['pose'].position.x,
                                                  p.position.y - state['pose'].position.y)
@@ -151,8 +210,23 @@ def main():
                     state['bumps'] += 1
                 else:
                     state['bumps_stopped'] += 1
+                p = state['pose']
+                if p is not None and truth is not None:
+                    # What was touched: the nearest person (true pose) or the static world (ground-truth map).
+                    r, c = truth.cell(p.position.x, p.position.y)
+                    wall = float(truth.clearance[r, c]) if 0 <= r < truth.h and 0 <= c < truth.w else None
+                    near = person_gaps(p, rospy.Time.now())
+                    bump_log.append({'t': round(rospy.Time.now().to_sec(), 2), 'bumper': msg.bumper,
+                                     'robot': [round(p.position.x, 2), round(p.position.y, 2),
+                                               round(yaw_of(p.orientation), 2)],
+                                     'wall_clearance': round(wall, 3) if wall is not None else None,
+                                     'nearest_person_gap': round(min(near), 3) if near else None,
+                                     'last_cmd': state['last_cmd']})
+                    print('BUMP ' + json.dumps(bump_log[-1]), flush=True)
 
     def on_cmd(msg):
+        with lock:
+            state['last_cmd'] = [round(msg.linear.x, 3), round(msg.angular.z, 3)]
         if abs(msg.linear.x) > 1e-3 or abs(msg.angular.z) > 1e-3:
             with lock:
                 state['last_motion_cmd'] = rospy.Time.now()
@@ -183,6 +257,9 @@ def main():
             'success_rate': round(len(ok) / len(reach), 3) if reach else None,
             'bumper_contacts': sum(r['bumps'] for r in results),
             'bumper_contacts_while_stopped': sum(r.get('bumps_while_stopped', 0) for r in results),
+            'person_contacts': sum(len(r.get('person_contacts', [])) for r in results),
+            'person_contacts_robot_moving': sum(1 for r in results for c in r.get('person_contacts', [])
+                                                if c['cmd_age'] < 0.3),
             'error_map_mean_max': stat('error_map', ok), 'error_true_mean_max': stat('error_true', ok),
             'yaw_error_map_mean_max': stat('yaw_error_map', ok),
             'path_ratio_mean_max': stat('path_ratio', ok), 'path_ratio_goal_mean_max': stat('path_ratio_goal', ok),
@@ -224,6 +301,8 @@ def main():
         with lock:
             state['travelled'] = 0.0
             bumps0, stopped0 = state['bumps'], state['bumps_stopped']
+            contacts0 = len(contacts)
+            bumps_log0 = len(bump_log)
         t0 = rospy.Time.now()
         client.send_goal(goal)
         finished = client.wait_for_result(rospy.Duration(args.timeout))
@@ -237,10 +316,13 @@ def main():
             travelled = state['travelled']
             bumps = state['bumps'] - bumps0
             bumps_stopped = state['bumps_stopped'] - stopped0
+            goal_contacts = contacts[contacts0:]
+            goal_bumps = bump_log[bumps_log0:]
         res = {'goal': [round(gx, 3), round(gy, 3), round(gyaw, 3)], 'start': [round(start[0], 3), round(start[1], 3)],
                'unreachable': unreachable, 'state': client.get_state() if finished else -1,
                'text': client.get_goal_status_text(), 'time': round(elapsed, 2), 'bumps': bumps,
-               'bumps_while_stopped': bumps_stopped}
+               'bumps_while_stopped': bumps_stopped, 'person_contacts': goal_contacts,
+               'bump_details': goal_bumps}
         if not unreachable:
             try:
                 t = tf.lookup_transform('map', 'base_footprint', rospy.Time(0), rospy.Duration(1.0)).transform

@@ -12,4 +12,4 @@ roslaunch iana_move_base sim_navigation.launch world:="$WORLD" "$@" >"${OUT%.jso
 LAUNCH=$!
 trap 'kill $LAUNCH 2>/dev/null; sleep 3; kill $CORE 2>/dev/null' EXIT
 sleep 8
-rosrun iana_move_base benchmark_navigation.py --goals "$GOALS" --label "$WORLD $*" --out "$OUT" ${BENCH_ARGS:-}
+rosrun iana_move_base benchmark_navigation.py --goals "$GOALS" --label "$WORLD $*" --out "$OUT" --world "$WORLD" ${BENCH_ARGS:-}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 
 namespace iana_move_base {
@@ -62,6 +63,7 @@ void LayeredCostmap::Recentre(double x, double y) {
     }
   }
   obstacle_.swap(moved);
+  prior_.clear();
   g.origin_x += shift_x * g.resolution;
   g.origin_y += shift_y * g.resolution;
 }
@@ -141,6 +143,49 @@ void LayeredCostmap::ClearFootprint(double x, double y, double radius) {
   }
 }
 
+void LayeredCostmap::SetPrior(const LayeredCostmap& source, double tx, double ty, double yaw, double robot_x,
+                              double robot_y, double keep_free) {
+  const GridGeometry& g = master_.geometry;
+  const GridGeometry& sg = source.master_.geometry;
+  prior_.assign(g.Size(), kFree);
+  if (!source.has_static_ || source.static_.size() != sg.Size() || g.Size() == 0) return;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  // The source cells that can land in this grid: this grid's corners mapped back into the source frame.
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int k = 0; k < 4; ++k) {
+    const double px = g.origin_x + (k & 1 ? g.width : 0) * g.resolution - tx;
+    const double py = g.origin_y + (k & 2 ? g.height : 0) * g.resolution - ty;
+    const double sx = c * px + s * py, sy = -s * px + c * py;
+    x0 = std::min(x0, sx);
+    x1 = std::max(x1, sx);
+    y0 = std::min(y0, sy);
+    y1 = std::max(y1, sy);
+  }
+  const int mx0 = std::max(0, static_cast<int>(std::floor((x0 - sg.origin_x) / sg.resolution)) - 1);
+  const int my0 = std::max(0, static_cast<int>(std::floor((y0 - sg.origin_y) / sg.resolution)) - 1);
+  const int mx1 = std::min(sg.width - 1, static_cast<int>(std::floor((x1 - sg.origin_x) / sg.resolution)) + 1);
+  const int my1 = std::min(sg.height - 1, static_cast<int>(std::floor((y1 - sg.origin_y) / sg.resolution)) + 1);
+  // Forward mapping of every lethal source cell, at its centre and at its four half-cell corners, so that a
+  // one-cell wall stays closed when the grids are rotated or offset against each other.
+  const double h = 0.5 * sg.resolution;
+  const double keep2 = keep_free * keep_free;
+  for (int my = my0; my <= my1; ++my) {
+    for (int mx = mx0; mx <= mx1; ++mx) {
+      if (source.static_[sg.Index(mx, my)] != kLethal) continue;
+      double wx, wy;
+      sg.MapToWorld(mx, my, &wx, &wy);
+      const double ox[5] = {0.0, -h, h, -h, h}, oy[5] = {0.0, -h, -h, h, h};
+      for (int k = 0; k < 5; ++k) {
+        const double px = wx + 0.99 * ox[k], py = wy + 0.99 * oy[k];
+        const double lx = c * px - s * py + tx, ly = s * px + c * py + ty;
+        if ((lx - robot_x) * (lx - robot_x) + (ly - robot_y) * (ly - robot_y) < keep2) continue;
+        int cx, cy;
+        if (g.WorldToMap(lx, ly, &cx, &cy)) prior_[g.Index(cx, cy)] = kLethal;
+      }
+    }
+  }
+}
+
 void LayeredCostmap::Update() {
   const size_t n = master_.geometry.Size();
   const uint8_t unknown = config_.track_unknown_space ? kUnknown : kFree;
@@ -149,6 +194,7 @@ void LayeredCostmap::Update() {
     const uint8_t o = config_.use_obstacles ? obstacle_[i] : kUnknown;
     // costmap_2d's updateWithMax: an observation overrides "unknown" and can only raise a known cost.
     if (o != kUnknown && (c == kUnknown || o > c)) c = o;
+    if (prior_.size() == n && prior_[i] == kLethal) c = kLethal;
     master_.cost[i] = c;
   }
   Inflate(config_.inflation, &master_);

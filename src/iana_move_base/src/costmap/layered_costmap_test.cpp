@@ -123,6 +123,72 @@ TEST(LayeredCostmap, RecentreKeepsObstaclesInPlace) {
   EXPECT_EQ(lethal, 1);
 }
 
+TEST(LayeredCostmap, PriorKeepsMapWallsTheLidarDoesNotSee) {
+  // The imvs_office door jamb: a wall end the lidar sees edge-on from the doorway, so no echo marks it and the
+  // clearing rays along the wall's line erase it from the scan-only local costmap (a contact in the benchmark).
+  CostmapConfig global_config;
+  LayeredCostmap global(global_config);
+  std::vector<int8_t> occ(200 * 200, 0);
+  for (int x = 120; x < 200; ++x) occ[100 * 200 + x] = 100;  // wall along y = 5.0 from x = 6.0 on (map frame)
+  global.SetStaticMap(Geometry(200, 200), occ);
+
+  CostmapConfig local_config;
+  local_config.use_static_map = false;
+  local_config.track_unknown_space = false;
+  LayeredCostmap local(local_config);
+  local.Resize(Geometry(80, 80, -2.0, -2.0));
+  // map -> odom: odom = R(yaw) map + t, with a yaw that is not a multiple of 90 degrees.
+  const double yaw = 0.3, tx = -4.0, ty = -5.5;
+  auto to_odom = [&](double x, double y, double* ox, double* oy) {
+    *ox = std::cos(yaw) * x - std::sin(yaw) * y + tx;
+    *oy = std::sin(yaw) * x + std::cos(yaw) * y + ty;
+  };
+  double rx, ry;
+  to_odom(5.85, 4.9, &rx, &ry);  // the robot in the doorway next to the wall's end
+  local.Recentre(rx, ry);
+  // Clearing beams from the robot along and across the wall, no echo anywhere.
+  ScanInFrame scan;
+  scan.origin_x = rx;
+  scan.origin_y = ry;
+  for (int k = 0; k < 360; ++k) {
+    scan.end_x.push_back(rx + 3.0 * std::cos(k * M_PI / 180.0));
+    scan.end_y.push_back(ry + 3.0 * std::sin(k * M_PI / 180.0));
+    scan.hit.push_back(false);
+  }
+  local.AddScan(scan);
+  local.Update();
+  double wx, wy;
+  to_odom(6.5, 5.0, &wx, &wy);
+  int mx, my;
+  ASSERT_TRUE(local.geometry().WorldToMap(wx, wy, &mx, &my));
+  EXPECT_LT(local.costs().At(mx, my), kInscribed);  // without the prior the wall is gone
+
+  local.SetPrior(global, tx, ty, yaw, rx, ry, 0.18);
+  local.Update();
+  // Every wall cell inside the window is lethal in the local costmap, along the whole (rotated) wall.
+  int checked = 0;
+  for (double x = 6.0; x <= 7.5; x += 0.025) {
+    to_odom(x, 5.025, &wx, &wy);
+    if (!local.geometry().WorldToMap(wx, wy, &mx, &my)) continue;
+    if (std::hypot(wx - rx, wy - ry) < 0.18) continue;
+    EXPECT_GE(local.costs().At(mx, my), kInscribed) << "x " << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+  // The robot's own cell stays free, and far from the wall nothing is added.
+  ASSERT_TRUE(local.geometry().WorldToMap(rx, ry, &mx, &my));
+  EXPECT_LT(local.costs().At(mx, my), kLethal);
+  to_odom(5.0, 4.0, &wx, &wy);
+  ASSERT_TRUE(local.geometry().WorldToMap(wx, wy, &mx, &my));
+  EXPECT_EQ(local.costs().At(mx, my), kFree);
+  // Moving the window forgets the prior until it is set again for the new window.
+  local.Recentre(rx + 1.0, ry);
+  local.Update();
+  to_odom(6.5, 5.0, &wx, &wy);
+  ASSERT_TRUE(local.geometry().WorldToMap(wx, wy, &mx, &my));
+  EXPECT_LT(local.costs().At(mx, my), kInscribed);
+}
+
 TEST(LayeredCostmap, OccupancyConversion) {
   const std::vector<int8_t> o = ToOccupancy({0, 1, 128, 252, 253, 254, 255});
   EXPECT_EQ(o[0], 0);

@@ -133,6 +133,31 @@ bool DwaPlanner::Simulate(const CostGrid& costmap, const Pose2& pose, const Velo
   return true;
 }
 
+double DwaPlanner::MoverGap(const std::vector<Pose2>& traj, bool* rejected) const {
+  *rejected = false;
+  double best = std::numeric_limits<double>::infinity();
+  if (movers_.empty() || traj.empty()) return best;
+  const double T = config_.sim_time;
+  const double step = traj.size() > 1 ? T / (traj.size() - 1) : T;
+  const Pose2& end = traj.back();
+  for (const MovingObstacle& m : movers_) {
+    const double reach = config_.robot_radius + m.radius;
+    const double start_gap = std::hypot(m.x - traj[0].x, m.y - traj[0].y) - reach;
+    // Already closer than the clearance (the person came up to the robot): only getting even closer is refused.
+    const double limit = std::min(config_.mover_clearance, start_gap - 1e-3);
+    for (size_t i = 0; i < traj.size(); ++i) {
+      const double t = i * step;
+      if (std::hypot(m.x + m.vx * t - traj[i].x, m.y + m.vy * t - traj[i].y) - reach < limit) {
+        *rejected = true;
+        return best;
+      }
+    }
+    std::vector<Point2> lane = {{m.x, m.y}, {m.x + m.vx * config_.mover_horizon, m.y + m.vy * config_.mover_horizon}};
+    best = std::min(best, DistanceToPolyline(lane, 0, 1, end.x, end.y) - reach);
+  }
+  return best;
+}
+
 DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose, const Velocity& current,
                                       const std::vector<Point2>& plan, double goal_yaw) {
   DwaResult result;
@@ -204,6 +229,7 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
   const double w_hi = std::min(config_.max_vel_theta, current.w + config_.acc_lim_theta * dt);
   const int nv = std::max(1, config_.vx_samples), nw = std::max(1, config_.vth_samples);
   double best_score = std::numeric_limits<double>::infinity();
+  int blocked_by_movers = 0;
   std::vector<Pose2> traj;
   for (int iv = 0; iv < nv; ++iv) {
     const double v = nv == 1 ? v_hi : v_lo + (v_hi - v_lo) * iv / (nv - 1);
@@ -221,6 +247,12 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
       ++result.evaluated;
       int max_cost = 0;
       if (!Simulate(costmap, pose, {v, w}, &traj, &max_cost)) continue;
+      bool mover_hit = false;
+      const double mover_gap = MoverGap(traj, &mover_hit);
+      if (mover_hit) {
+        ++blocked_by_movers;
+        continue;
+      }
       ++result.collision_free;
       const Pose2& end = traj.back();
       const double d_path = DistanceToPolyline(plan, closest, local_goal, end.x, end.y);
@@ -235,7 +267,8 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
       }
       const double d_goal = GoalDistance(costmap, lg, fx, fy);
       const double score = config_.path_distance_bias * d_path + config_.goal_distance_bias * d_goal +
-                           config_.occdist_scale * max_cost;
+                           config_.occdist_scale * max_cost +
+                           config_.mover_scale * std::max(0.0, config_.mover_comfort - mover_gap);
       if (score < best_score) {
         best_score = score;
         result.cmd = {v, w};
@@ -244,7 +277,9 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
     }
   }
   if (!std::isfinite(best_score)) {
-    result.error = "no collision-free trajectory (obstacle ahead)";
+    result.blocked_by_movers = blocked_by_movers > 0;
+    result.error = result.blocked_by_movers ? "every free trajectory meets a moving obstacle (waiting)"
+                                            : "no collision-free trajectory (obstacle ahead)";
     result.cmd = {};
     return result;
   }

@@ -11,6 +11,8 @@ namespace iana_move_base {
 
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
+constexpr int kMaxLandmarks = 8;
+constexpr double kLandmarkSlack = 0.05;
 const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
@@ -127,10 +129,33 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   }
   const int start_idx = g.Index(sx, sy), goal_idx = g.Index(gx, gy);
   const double h_scale = config_.use_astar ? config_.neutral_cost : 0.0;
+  // Landmarks that reach the goal give the ALT bound d(L, goal) - d(L, n); the others say nothing.
+  const bool same_grid = landmark_geometry_.width == g.width && landmark_geometry_.height == g.height &&
+                         landmark_geometry_.resolution == g.resolution && landmark_geometry_.origin_x == g.origin_x &&
+                         landmark_geometry_.origin_y == g.origin_y;
+  const float* lm[kMaxLandmarks];
+  float lm_goal[kMaxLandmarks];
+  int nlm = 0;
+  if (config_.use_astar && same_grid) {
+    for (const std::vector<float>& d : landmarks_) {
+      if (nlm < kMaxLandmarks && std::isfinite(d[goal_idx])) {
+        lm[nlm] = d.data();
+        lm_goal[nlm++] = d[goal_idx];
+      }
+    }
+  }
   auto heuristic = [&](int x, int y) {
     const double dx = std::abs(x - gx), dy = std::abs(y - gy);
     if (config_.connectivity == 4) return h_scale * (dx + dy);
-    return h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
+    double h = h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
+    const int i = y * g.width + x;
+    for (int l = 0; l < nlm; ++l) {
+      // A cell the landmark cannot reach (inscribed blob around the start) gets -inf: no bound from it.
+      // The slack covers float rounding of the stored distances, so the bound stays below the truth.
+      const double b = static_cast<double>(lm_goal[l]) - static_cast<double>(lm[l][i]);
+      h = std::max(h, b - kLandmarkSlack * (1.0 + 1e-6 * lm_goal[l]));
+    }
+    return h;
   };
   double* gv = g_.data();
   uint8_t* state = state_.data();
@@ -209,6 +234,88 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   result.path = pts;
   result.ok = true;
   return result;
+}
+
+void GlobalPlanner::DistancesFrom(const CostGrid& grid, int source, std::vector<float>* dist) {
+  const GridGeometry& g = grid.geometry;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(g.Size(), inf);
+  double penalty[256];
+  for (int c = 0; c < 256; ++c) penalty[c] = CellPenalty(static_cast<uint8_t>(c), false);
+  const int w = g.width, neighbours = config_.connectivity == 4 ? 4 : 8;
+  const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
+  const uint8_t* cost = grid.cost.data();
+  open_.Reset(0.0, std::max(1.0, config_.neutral_cost));
+  d[source] = 0.0;
+  open_.Push(0.0, source);
+  std::vector<uint8_t> done(g.Size(), 0);
+  int idx;
+  while (open_.Pop(&idx)) {
+    if (done[idx]) continue;
+    done[idx] = 1;
+    const int y = idx / w, x = idx - y * w;
+    const bool border = x == 0 || y == 0 || x == w - 1 || y == g.height - 1;
+    for (int k = 0; k < neighbours; ++k) {
+      if (border && !g.Contains(x + kDx[k], y + kDy[k])) continue;
+      const int n = idx + offset[k];
+      const double p = penalty[cost[n]];
+      if (p < 0.0 || done[n]) continue;
+      if (k >= 4 && (penalty[cost[idx + kDx[k]]] < 0.0 || penalty[cost[idx + kDy[k] * w]] < 0.0)) continue;
+      const double cand = d[idx] + (k >= 4 ? kSqrt2 : 1.0) * p;
+      if (cand < d[n]) {
+        d[n] = cand;
+        open_.Push(cand, n);
+      }
+    }
+  }
+  dist->resize(d.size());
+  for (size_t i = 0; i < d.size(); ++i) {
+    // Rounded down, so that the stored distance never exceeds the exact one.
+    float f = static_cast<float>(d[i]);
+    if (static_cast<double>(f) > d[i]) f = std::nextafter(f, 0.0f);
+    (*dist)[i] = f;
+  }
+}
+
+void GlobalPlanner::SetLandmarks(const CostGrid& lower_bound, int count) {
+  landmarks_.clear();
+  landmark_geometry_ = GridGeometry();
+  count = std::max(0, std::min(count, kMaxLandmarks));
+  const GridGeometry& g = lower_bound.geometry;
+  if (count == 0 || g.Size() == 0) return;
+  // Farthest-first: start from the free cell nearest the grid's centre, take the reachable cell farthest from
+  // it as the first landmark, then each time the cell farthest from all landmarks chosen so far.
+  int seed = -1;
+  double seed_d = std::numeric_limits<double>::infinity();
+  for (int y = 0; y < g.height; y += 4) {
+    for (int x = 0; x < g.width; x += 4) {
+      const double d = std::hypot(x - 0.5 * g.width, y - 0.5 * g.height);
+      if (CellPenalty(lower_bound.At(x, y), false) >= 0.0 && d < seed_d) {
+        seed_d = d;
+        seed = g.Index(x, y);
+      }
+    }
+  }
+  if (seed < 0) return;
+  std::vector<float> dist;
+  DistancesFrom(lower_bound, seed, &dist);
+  std::vector<float> nearest(dist);  // distance to the closest landmark (or the seed at first)
+  for (int l = 0; l < count; ++l) {
+    int far = -1;
+    float far_d = l == 0 ? -1.0f : 0.0f;  // the seed itself if nothing else is reachable from it
+    for (size_t i = 0; i < nearest.size(); ++i) {
+      if (std::isfinite(nearest[i]) && nearest[i] > far_d) {
+        far_d = nearest[i];
+        far = static_cast<int>(i);
+      }
+    }
+    if (far < 0) break;
+    landmarks_.emplace_back();
+    DistancesFrom(lower_bound, far, &landmarks_.back());
+    const std::vector<float>& d = landmarks_.back();
+    for (size_t i = 0; i < nearest.size(); ++i) nearest[i] = l == 0 ? d[i] : std::min(nearest[i], d[i]);
+  }
+  landmark_geometry_ = g;
 }
 
 double GlobalPlanner::LineCost(const CostGrid& grid, int a, int b, bool* ok) const {

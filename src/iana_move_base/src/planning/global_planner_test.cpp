@@ -120,6 +120,65 @@ TEST(GlobalPlanner, OptimalAgainstBellmanFordOnRandomGrids) {
   EXPECT_GT(compared, 200);  // enough reachable cases were compared
 }
 
+TEST(GlobalPlanner, LandmarkHeuristicStaysOptimalAgainstBellmanFord) {
+  // Landmarks computed on a lower-bound grid (the static map), plans on grids that add sensed obstacles and
+  // cost on top of it (never less), random start/goal pairs.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cost(0, 252), cell(0, 20 * 16 - 1);
+  std::bernoulli_distribution wall(0.2), extra(0.1);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    CostGrid lower = Grid(20, 16);
+    for (auto& c : lower.cost) c = wall(rng) ? kLethal : static_cast<uint8_t>(trial % 2 ? cost(rng) : 0);
+    for (int connectivity : {4, 8}) {
+      GlobalPlannerConfig c;
+      c.connectivity = connectivity;
+      c.smooth = false;
+      GlobalPlanner planner(c);
+      planner.SetLandmarks(lower, 4);
+      ASSERT_GT(planner.landmark_count(), 0u);
+      for (int pair = 0; pair < 4; ++pair) {
+        CostGrid grid = lower;
+        for (auto& v : grid.cost) {
+          if (v < kInscribed && extra(rng)) v = wall(rng) ? kLethal : static_cast<uint8_t>(std::max<int>(v, cost(rng)));
+        }
+        const int s = cell(rng), g = cell(rng);
+        grid.cost[s] = std::min<uint8_t>(grid.cost[s], 100);
+        grid.cost[g] = std::min<uint8_t>(grid.cost[g], 100);
+        if (lower.cost[s] > grid.cost[s] || lower.cost[g] > grid.cost[g]) continue;  // keep lower a lower bound
+        const int w = grid.geometry.width;
+        const PlanResult r = planner.Plan(grid, Centre(grid, s % w, s / w), Centre(grid, g % w, g / w));
+        const double truth = BruteForceCost(grid, c, s, g);
+        if (std::isinf(truth)) {
+          EXPECT_FALSE(r.ok);
+          continue;
+        }
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_NEAR(r.cost, truth, 1e-6 * truth) << "trial " << trial << " conn " << connectivity;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 150);
+}
+
+TEST(GlobalPlanner, LandmarksCutTheSearchBehindAWall) {
+  // A long wall between start and goal with a gap at its far end: the octile heuristic floods the whole
+  // near side before going round; the landmark bound knows the detour.
+  CostGrid grid = Grid(200, 120);
+  for (int x = 0; x < 190; ++x) grid.cost[60 * 200 + x] = kLethal;
+  GlobalPlannerConfig c;
+  c.smooth = false;
+  GlobalPlanner octile(c), alt(c);
+  alt.SetLandmarks(grid, 4);
+  const PlanResult a = octile.Plan(grid, Centre(grid, 20, 40), Centre(grid, 20, 80));
+  const PlanResult b = alt.Plan(grid, Centre(grid, 20, 40), Centre(grid, 20, 80));
+  ASSERT_TRUE(a.ok);
+  ASSERT_TRUE(b.ok);
+  EXPECT_NEAR(a.cost, b.cost, 1e-6 * a.cost);
+  EXPECT_LT(b.expanded * 2, a.expanded) << "octile " << a.expanded << ", landmarks " << b.expanded;
+}
+
 TEST(GlobalPlanner, OptimalAgainstAllSimplePathsOnTinyGrids) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> cost(0, 252);

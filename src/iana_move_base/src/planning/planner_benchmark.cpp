@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     const char* name;
     GlobalPlannerConfig config;
   };
-  std::vector<Variant> variants(4);
+  std::vector<Variant> variants(5);
   variants[0].name = "A* 8-connected + smoothing (IANA)";
   variants[1].name = "Dijkstra 8-connected + smoothing";
   variants[1].config.use_astar = false;
@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
   variants[3].name = "A* 4-connected (thesis global_planner)";
   variants[3].config.connectivity = 4;
   variants[3].config.smooth = false;
+  variants[4].name = "A* 8-conn + smoothing + 4 landmarks (ALT)";
   std::vector<std::pair<Point2, Point2>> queries;
   GlobalPlanner probe(variants[0].config);
   int attempts = 0;
@@ -145,6 +146,14 @@ int main(int argc, char** argv) {
   std::vector<double> base_len(queries.size(), 0.0);
   for (size_t v = 0; v < variants.size(); ++v) {
     GlobalPlanner planner(variants[v].config);
+    if (v == 4) {
+      // Landmarks from the same grid (no sensed obstacles in this benchmark): a one-off cost per map.
+      const auto l0 = Clock::now();
+      const double lc = CpuMs();
+      planner.SetLandmarks(grid, 4);
+      std::printf("landmark precomputation (%zu Dijkstra runs + seed): CPU %.0f ms, wall %.0f ms\n",
+                  planner.landmark_count(), CpuMs() - lc, Ms(l0, Clock::now()));
+    }
     double total = 0.0, worst = 0.0, len_ratio = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
     size_t expanded = 0;
     for (size_t q = 0; q < queries.size(); ++q) {

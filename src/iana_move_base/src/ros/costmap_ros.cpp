@@ -6,6 +6,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
+#include <limits>
 
 namespace iana_move_base {
 
@@ -17,6 +18,7 @@ CostmapRos::CostmapRos(const std::string& name, ros::NodeHandle& nh, ros::NodeHa
   p.param<std::string>("robot_base_frame", robot_base_frame_, "base_footprint");
   p.param("rolling_window", rolling_window_, name == "local_costmap");
   p.param("static_map", use_static_map_, name != "local_costmap");
+  p.param("static_prior", use_static_prior_, name == "local_costmap");
   p.param("track_unknown_space", c.track_unknown_space, !rolling_window_);
   p.param("transform_tolerance", transform_tolerance_, 0.3);
   p.param("robot_radius", robot_radius_, 0.18);
@@ -144,6 +146,9 @@ void CostmapRos::AddScan(const sensor_msgs::LaserScan& scan) {
   in.origin_x = t.getOrigin().x();
   in.origin_y = t.getOrigin().y();
   in.end_x.reserve(scan.ranges.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  last_points_.assign(scan.ranges.size(), Point2{nan, nan});
+  last_sensor_ = {in.origin_x, in.origin_y};
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const float r = scan.ranges[i];
     if (std::isnan(r) || r < scan.range_min) continue;  // no information (or a dropout)
@@ -154,12 +159,33 @@ void CostmapRos::AddScan(const sensor_msgs::LaserScan& scan) {
     in.end_x.push_back(p.x());
     in.end_y.push_back(p.y());
     in.hit.push_back(hit);
+    if (hit) last_points_[i] = {p.x(), p.y()};
   }
+  last_points_stamp_ = scan.header.stamp;
   costmap_->AddScan(in);
   // The robot's own body is never an obstacle (e.g. a beam grazing the robot's plates).
   costmap_->ClearFootprint(robot.transform.translation.x, robot.transform.translation.y, robot_radius_);
   last_scan_ = scan.header.stamp;
   dirty_ = true;
+}
+
+bool CostmapRos::SetPriorFrom(CostmapRos& source) {
+  if (!source.ready() || costmap_->geometry().Size() == 0) return false;
+  geometry_msgs::TransformStamped t, robot;
+  try {
+    t = tf_->lookupTransform(global_frame_, source.global_frame(), ros::Time(0));
+    robot = tf_->lookupTransform(global_frame_, robot_base_frame_, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    costmap_->ClearPrior();
+    ROS_WARN_THROTTLE(5.0, "%s: no TF %s -> %s for the map prior: %s", name_.c_str(), source.global_frame().c_str(),
+                      global_frame_.c_str(), e.what());
+    return false;
+  }
+  costmap_->SetPrior(source.costmap(), t.transform.translation.x, t.transform.translation.y,
+                     tf2::getYaw(t.transform.rotation), robot.transform.translation.x, robot.transform.translation.y,
+                     robot_radius_);
+  dirty_ = true;
+  return true;
 }
 
 void CostmapRos::Publish(const ros::TimerEvent&) {

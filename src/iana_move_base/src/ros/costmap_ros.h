@@ -9,8 +9,10 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "iana_move_base/costmap/layered_costmap.h"
+#include "iana_move_base/planning/global_planner.h"
 
 namespace iana_move_base {
 
@@ -32,6 +34,15 @@ class CostmapRos {
   void ClearObstacles(double x, double y, double side);
   // Feeds one scan (already validated) taken by a robot whose base is at `robot` in global_frame.
   void AddScan(const sensor_msgs::LaserScan& scan);
+  // Copies `source`'s static-map obstacles into this costmap (see LayeredCostmap::SetPrior), through the TF
+  // from source's frame to this one; keeps the robot's own disc free. False (prior dropped) without TF.
+  bool SetPriorFrom(CostmapRos& source);
+  bool use_static_prior() const { return use_static_prior_; }
+  // The last scan's echoes in global_frame in beam order (NaN for beams without an echo) and the sensor's
+  // position then: input of the moving-obstacle tracker. `last_points_stamp` is zero before the first scan.
+  const std::vector<Point2>& last_points() const { return last_points_; }
+  const Point2& last_sensor() const { return last_sensor_; }
+  ros::Time last_points_stamp() const { return last_points_stamp_; }
 
  private:
   void OnMap(const nav_msgs::OccupancyGrid::ConstPtr& map);
@@ -41,6 +52,7 @@ class CostmapRos {
   std::string global_frame_, robot_base_frame_;
   bool rolling_window_ = false;
   bool use_static_map_ = true;
+  bool use_static_prior_ = false;
   double robot_radius_ = 0.18;
   double transform_tolerance_ = 0.3;
   std::unique_ptr<LayeredCostmap> costmap_;
@@ -49,6 +61,9 @@ class CostmapRos {
   CostGrid static_costs_;
   tf2_ros::Buffer* tf_;
   ros::Time last_scan_;
+  std::vector<Point2> last_points_;
+  Point2 last_sensor_;
+  ros::Time last_points_stamp_;
   ros::Subscriber map_sub_;
   ros::Publisher costmap_pub_;
   ros::Timer publish_timer_;

@@ -55,6 +55,10 @@ DwaConfig ReadDwaConfig(ros::NodeHandle& pnh, double controller_frequency) {
   p.param("xy_goal_tolerance", c.xy_goal_tolerance, c.xy_goal_tolerance);
   p.param("yaw_goal_tolerance", c.yaw_goal_tolerance, c.yaw_goal_tolerance);
   p.param("trans_stopped_vel", c.stopped_vel_trans, c.stopped_vel_trans);
+  p.param("mover_clearance", c.mover_clearance, c.mover_clearance);
+  p.param("mover_horizon", c.mover_horizon, c.mover_horizon);
+  p.param("mover_comfort", c.mover_comfort, c.mover_comfort);
+  p.param("mover_scale", c.mover_scale, c.mover_scale);
   if (c.min_vel_x < 0.0) {
     ROS_WARN("DWAPlannerROS/min_vel_x < 0: reversing is blind for IANA's sensors; clamping to 0");
     c.min_vel_x = 0.0;
@@ -94,7 +98,30 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   global_costmap_.reset(new CostmapRos("global_costmap", nh, pnh, &tf_buffer_));
   local_costmap_.reset(new CostmapRos("local_costmap", nh, pnh, &tf_buffer_));
   planner_.reset(new GlobalPlanner(ReadPlannerConfig(pnh)));
-  dwa_.reset(new DwaPlanner(ReadDwaConfig(pnh, params_.controller_frequency)));
+  DwaConfig dwa_config = ReadDwaConfig(pnh, params_.controller_frequency);
+  {
+    ros::NodeHandle lp(pnh, "local_costmap");
+    double radius = 0.18, padding = 0.04;
+    lp.param("robot_radius", radius, radius);
+    lp.param("footprint_padding", padding, padding);
+    dwa_config.robot_radius = radius + padding;
+  }
+  dwa_.reset(new DwaPlanner(dwa_config));
+  {
+    ros::NodeHandle mp(pnh, "moving_obstacles");
+    MovingObstacleConfig mc;
+    mp.param("enabled", track_movers_, true);
+    mp.param("cluster_gap", mc.cluster_gap, mc.cluster_gap);
+    mp.param("max_cluster_extent", mc.max_cluster_extent, mc.max_cluster_extent);
+    mp.param("max_range", mc.max_range, mc.max_range);
+    mp.param("max_speed", mc.max_speed, mc.max_speed);
+    mp.param("history", mc.history, mc.history);
+    mp.param("min_speed", mc.min_speed, mc.min_speed);
+    mp.param("max_missing", mc.max_missing, mc.max_missing);
+    mp.param("min_radius", mc.min_radius, mc.min_radius);
+    mp.param("wait_timeout", params_.mover_wait_timeout, params_.mover_wait_timeout);
+    tracker_ = MovingObstacleTracker(mc);
+  }
   recoveries_.reset(new RecoverySequence(recovery_config_));
   rotation_.reset(new RotateInPlace(params_.rotate_max_vel, params_.rotate_min_vel, params_.rotate_acc));
 
@@ -226,6 +253,11 @@ void MoveBaseRos::OnScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   }
   if (global_costmap_->ready()) global_costmap_->AddScan(*scan);
   local_costmap_->AddScan(*scan);
+  // The map's walls in the local costmap too: the lidar misses glass and thin walls seen edge-on.
+  if (local_costmap_->use_static_prior()) local_costmap_->SetPriorFrom(*global_costmap_);
+  if (track_movers_ && local_costmap_->last_points_stamp() == scan->header.stamp && !scan->header.stamp.isZero()) {
+    tracker_.Update(scan->header.stamp.toSec(), local_costmap_->last_sensor(), local_costmap_->last_points());
+  }
 }
 
 void MoveBaseRos::OnOdom(const nav_msgs::Odometry::ConstPtr& odom) {
@@ -464,6 +496,7 @@ void MoveBaseRos::ControlCycle(const ros::TimerEvent&) {
   }
   const double goal_yaw_local = goal_yaw_ + tf2::getYaw(g2l.transform.rotation);
   const Velocity current = have_odom_ ? odom_velocity_ : Velocity();
+  dwa_->SetMovers(track_movers_ ? tracker_.Movers() : std::vector<MovingObstacle>());
   const DwaResult r = dwa_->ComputeVelocity(local_costmap_->Costs(), pose_local, current, local_plan, goal_yaw_local);
   if (r.goal_reached) {
     Stop();
@@ -477,6 +510,7 @@ void MoveBaseRos::ControlCycle(const ros::TimerEvent&) {
     return;
   }
   if (r.rotating_to_goal) last_oscillation_reset_ = now;  // turning on the spot at the goal is progress
+  if (!r.blocked_by_movers) waiting_for_movers_since_ = ros::Time(0);
   if (r.ok) {
     PublishVelocity(r.cmd.v, r.cmd.w);
     last_valid_control_ = now;
@@ -494,6 +528,17 @@ void MoveBaseRos::ControlCycle(const ros::TimerEvent&) {
       }
       local_plan_pub_.publish(lp);
     }
+  } else if (r.blocked_by_movers &&
+             (waiting_for_movers_since_.isZero() || (now - waiting_for_movers_since_).toSec() < params_.mover_wait_timeout)) {
+    // Someone walks where the robot would go: stand still and let them pass. Recoveries would turn the robot
+    // on the spot in their way, and the wait is not the robot failing, so the patience timers are held.
+    Stop();
+    if (waiting_for_movers_since_.isZero()) {
+      waiting_for_movers_since_ = now;
+      ROS_INFO("move_base: waiting for a moving obstacle to pass");
+    }
+    last_valid_control_ = last_oscillation_reset_ = now;
+    return;
   } else {
     Stop();
     ROS_WARN_THROTTLE(2.0, "move_base: local planner: %s", r.error.c_str());

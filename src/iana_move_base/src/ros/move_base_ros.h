@@ -20,6 +20,7 @@
 #include "costmap_ros.h"
 #include "iana_move_base/planning/dwa_planner.h"
 #include "iana_move_base/planning/global_planner.h"
+#include "iana_move_base/planning/moving_obstacles.h"
 #include "iana_move_base/recovery/recovery_sequence.h"
 
 namespace iana_move_base {
@@ -44,6 +45,7 @@ class MoveBaseRos {
     double tf_timeout = 5.0;             // [s] no robot pose for longer: abort
     bool abort_if_unreachable_in_map = true;
     double rotate_max_vel = 1.0, rotate_min_vel = 0.4, rotate_acc = 2.0;  // [rad/s], [rad/s^2]
+    double mover_wait_timeout = 20.0;    // [s] waiting for moving obstacles to pass before recoveries
   };
 
   void OnGoal();
@@ -71,6 +73,9 @@ class MoveBaseRos {
   std::unique_ptr<CostmapRos> global_costmap_, local_costmap_;
   std::unique_ptr<GlobalPlanner> planner_;
   std::unique_ptr<DwaPlanner> dwa_;
+  MovingObstacleTracker tracker_;
+  bool track_movers_ = true;
+  ros::Time waiting_for_movers_since_;
   RecoveryConfig recovery_config_;
   std::unique_ptr<RecoverySequence> recoveries_;
   std::unique_ptr<RotateInPlace> rotation_;

@@ -12,6 +12,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="cameras" value="false"/>
   </include>
   <include file="$(find iana_description)/launch/robot_description.launch"/>
   <node pkg="iana_move_base" type="ground_truth_as_map.py" name="ground_truth_as_map">

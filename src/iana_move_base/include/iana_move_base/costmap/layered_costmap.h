@@ -53,6 +53,15 @@ class LayeredCostmap {
   // Marks the cells under a circular robot free in the obstacle layer (the robot is not an obstacle).
   void ClearFootprint(double x, double y, double radius);
 
+  // Prior layer: the static-map obstacles of `source` (a costmap with a static map, e.g. the global one) copied
+  // into this grid through the rigid transform p_here = R(yaw) p_source + (tx, ty). For the rolling local
+  // costmap: walls the lidar cannot see (glass; a thin wall seen edge-on from a doorway, whose end the
+  // ray-traced clearing erases) stay obstacles for the local planner. Cells within `keep_free` [m] of
+  // (robot_x, robot_y) are left out, so that a localization error never puts the robot inside a wall.
+  // Forgotten by Recentre (call again after it) and by ClearPrior.
+  void SetPrior(const LayeredCostmap& source, double tx, double ty, double yaw, double robot_x, double robot_y,
+                double keep_free);
+  void ClearPrior() { prior_.clear(); }
   // Combines the layers and inflates; call before reading costs().
   void Update();
   const CostGrid& costs() const { return master_; }
@@ -69,6 +78,7 @@ class LayeredCostmap {
   bool has_static_ = false;
   std::vector<uint8_t> static_;    // kFree / kLethal / kUnknown
   std::vector<uint8_t> obstacle_;  // kUnknown = no observation, kFree = seen free, kLethal = seen obstacle
+  std::vector<uint8_t> prior_;     // empty, or kFree / kLethal from another costmap's static map
   CostGrid master_;
 };
 

@@ -9,6 +9,7 @@
 
 #include "iana_move_base/costmap/grid.h"
 #include "iana_move_base/planning/global_planner.h"
+#include "iana_move_base/planning/moving_obstacles.h"
 
 namespace iana_move_base {
 
@@ -37,6 +38,18 @@ struct DwaConfig {
   double xy_goal_tolerance = 0.08;    // [m]
   double yaw_goal_tolerance = 0.15;   // [rad]
   double stopped_vel_trans = 0.05;    // [m/s] slower counts as stopped (before turning to the goal yaw)
+  // Moving obstacles (SetMovers), predicted at constant velocity. An arc is rejected if the robot's disc
+  // (robot_radius) comes within mover_clearance of a mover's disc at the same time within sim_time. The arc's
+  // end is also scored against each mover's lane, the stretch it will walk within mover_horizon: mover_scale
+  // per metre of gap below mover_comfort. The simulator's people, like many real ones, do not give way; a
+  // robot that only avoids the time-coincident contact slows down in the lane (slower arcs end the contact
+  // later, beyond the horizon) and is walked into; scoring the lane makes it step aside early, and only lateral
+  // distance lowers that score.
+  double robot_radius = 0.22;      // [m] inscribed radius (footprint + padding)
+  double mover_clearance = 0.10;   // [m]
+  double mover_horizon = 4.0;      // [s]
+  double mover_comfort = 0.6;      // [m]
+  double mover_scale = 200.0;      // [1/m]
 };
 
 struct Velocity {
@@ -50,6 +63,9 @@ struct DwaResult {
   Velocity cmd;
   bool goal_reached = false;  // within both tolerances: the caller stops and reports success
   bool rotating_to_goal = false;  // within xy tolerance, turning in place to the goal yaw
+  // No arc was left only because of predicted moving obstacles: the caller stops and waits for them to pass
+  // rather than running recoveries (a rotate recovery would turn the robot in a walking person's way).
+  bool blocked_by_movers = false;
   int evaluated = 0;
   int collision_free = 0;
   std::vector<Pose2> best_trajectory;
@@ -65,6 +81,12 @@ class DwaPlanner {
   // or outside the costmap. max_cost gets the highest cell cost met.
   bool Simulate(const CostGrid& costmap, const Pose2& pose, const Velocity& vel, std::vector<Pose2>* traj,
                 int* max_cost) const;
+  // Moving obstacles in the costmap's frame for the next ComputeVelocity calls (empty: none).
+  void SetMovers(const std::vector<MovingObstacle>& movers) { movers_ = movers; }
+  // Smallest gap [m] between the robot's disc at the end of `traj` (poses sim_time / (size - 1) apart) and the
+  // movers' lanes; +inf without movers. `*rejected`: along `traj` the robot comes within mover_clearance of a
+  // mover's predicted disc (or, if it already was at the start, closer than it was).
+  double MoverGap(const std::vector<Pose2>& traj, bool* rejected) const;
   // Forgets the latched "goal position reached" state (new goal).
   void Reset() { xy_reached_ = false; }
   const DwaConfig& config() const { return config_; }
@@ -79,6 +101,7 @@ class DwaPlanner {
   double GoalDistance(const CostGrid& costmap, const Point2& target, double x, double y) const;
 
   DwaConfig config_;
+  std::vector<MovingObstacle> movers_;
   bool xy_reached_ = false;
   std::vector<float> field_;
   std::vector<std::pair<float, int>> heap_;

@@ -65,6 +65,15 @@ class GlobalPlanner {
   PlanResult Plan(const CostGrid& grid, Point2 start, Point2 goal);
   // Step cost into a cell of cost `c`, per cell length; negative if the cell cannot be entered.
   double CellPenalty(uint8_t c, bool escaping) const;
+  // ALT heuristic (A*, landmarks, triangle inequality; Goldberg & Harrelson 2005): exact step-cost distances
+  // from `count` landmarks (picked farthest-first) over `lower_bound`, a grid whose every cell costs no more
+  // than in the grids planned on later (the static layer alone, when sensed obstacles only add cost). Then
+  // d(n, goal) >= d(L, goal) - d(L, n) for every landmark L, a consistent bound that is far tighter than the
+  // octile distance behind walls, where the octile heuristic makes A* flood whole wings of a building.
+  // Plans use it only on grids of the same geometry; it stays valid while `lower_bound` is. Costs `count` + 1
+  // Dijkstra runs over the grid. count 0 forgets the landmarks.
+  void SetLandmarks(const CostGrid& lower_bound, int count);
+  size_t landmark_count() const { return landmarks_.size(); }
   const GlobalPlannerConfig& config() const { return config_; }
 
  private:
@@ -78,7 +87,12 @@ class GlobalPlanner {
   std::vector<double> g_;
   std::vector<uint8_t> state_;
   std::vector<uint8_t> parent_dir_;  // neighbour index k the cell was reached from
+  // Exact distances over the whole grid from `source` (step costs as in Plan, no escaping); +inf unreachable.
+  void DistancesFrom(const CostGrid& grid, int source, std::vector<float>* dist);
+
   BucketQueue open_;
+  std::vector<std::vector<float>> landmarks_;  // distance from each landmark to every cell
+  GridGeometry landmark_geometry_;
   unsigned run_ = 0;  // 1..126, state_ is cleared when it wraps
 };
 

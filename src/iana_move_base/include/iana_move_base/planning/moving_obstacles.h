@@ -1,0 +1,69 @@
+// Short-horizon tracking of things that move in the laser scan (walking people): scan points are cut into
+// clusters, small clusters are associated from scan to scan by nearest neighbour, and each track's velocity is
+// the least-squares slope of its recent centroids. The local planner predicts the movers at constant velocity.
+// A costmap alone only knows where a person is now; a person walking at 0.9 m/s towards a robot doing 0.5 m/s
+// closes 2 m within DWA's 1.5 s horizon, so an arc that is free now can be where the person will be.
+#ifndef IANA_MOVE_BASE_PLANNING_MOVING_OBSTACLES_H_
+#define IANA_MOVE_BASE_PLANNING_MOVING_OBSTACLES_H_
+
+#include <deque>
+#include <vector>
+
+#include "iana_move_base/planning/global_planner.h"
+
+namespace iana_move_base {
+
+struct MovingObstacle {
+  double x = 0.0, y = 0.0;    // [m] centroid of the cluster, in the frame of the points
+  double vx = 0.0, vy = 0.0;  // [m/s]
+  double radius = 0.0;        // [m] half the cluster's extent, at least min_radius
+};
+
+struct MovingObstacleConfig {
+  double cluster_gap = 0.15;            // [m] consecutive echoes closer than this belong to one cluster
+  double max_cluster_extent = 0.9;      // [m] larger clusters are walls or furniture, not tracked
+  int min_cluster_points = 2;           // a single echo is too noisy for a velocity
+  double max_range = 5.0;               // [m] from the sensor; beyond, 1 deg beams are 9 cm apart and merge
+  double max_speed = 2.0;               // [m/s] association gate: how far a track may move between scans
+  double association_slack = 0.2;       // [m] added to the gate for centroid jitter of a partly seen body
+  double history = 0.8;                 // [s] centroids the velocity is fitted over
+  int min_observations = 3;             // before a track's velocity counts
+  double min_speed = 0.3;               // [m/s] slower tracks count as static (the costmap has them)
+  double max_missing = 0.5;             // [s] a track not seen for longer is dropped
+  double min_radius = 0.2;              // [m] a person seen from one side shows only part of the body
+};
+
+class MovingObstacleTracker {
+ public:
+  explicit MovingObstacleTracker(const MovingObstacleConfig& config = MovingObstacleConfig()) : config_(config) {}
+  // One scan: echoes in beam order in a fixed frame (odom), NaN x for a beam without echo; `sensor` is the
+  // sensor's position in that frame at time `stamp` [s].
+  void Update(double stamp, const Point2& sensor, const std::vector<Point2>& points);
+  // Tracks moving at >= min_speed with enough observations.
+  std::vector<MovingObstacle> Movers() const;
+  void Clear() { tracks_.clear(); }
+  size_t track_count() const { return tracks_.size(); }
+
+ private:
+  struct Observation {
+    double t, x, y;
+  };
+  struct Track {
+    std::deque<Observation> obs;
+    double radius = 0.0;
+    double vx = 0.0, vy = 0.0;
+  };
+  struct Cluster {
+    double x, y, extent;
+  };
+  std::vector<Cluster> Clusters(const Point2& sensor, const std::vector<Point2>& points) const;
+  static void FitVelocity(Track* track);
+
+  MovingObstacleConfig config_;
+  std::vector<Track> tracks_;
+  double last_stamp_ = 0.0;
+};
+
+}  // namespace iana_move_base
+
+#endif  // IANA_MOVE_BASE_PLANNING_MOVING_OBSTACLES_H_

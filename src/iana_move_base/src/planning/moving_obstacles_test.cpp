@@ -1,0 +1,188 @@
+#include "iana_move_base/planning/moving_obstacles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "iana_move_base/costmap/inflation.h"
+#include "iana_move_base/planning/dwa_planner.h"
+
+namespace iana_move_base {
+namespace {
+
+struct Circle {
+  double x, y, r;
+};
+struct Segment {
+  double x0, y0, x1, y1;
+};
+
+// 360 beams of 1 degree from `sensor` (beam 0 at -pi, like the RPLidar driver), first hit on circles and segments
+// within 6 m; NaN x where nothing is hit.
+std::vector<Point2> Scan(const Point2& sensor, const std::vector<Circle>& circles, const std::vector<Segment>& segs) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Point2> points(360, Point2{nan, nan});
+  for (int i = 0; i < 360; ++i) {
+    const double a = -M_PI + i * M_PI / 180.0, dx = std::cos(a), dy = std::sin(a);
+    double best = 6.0;
+    for (const Circle& c : circles) {
+      const double fx = sensor.x - c.x, fy = sensor.y - c.y;
+      const double b = fx * dx + fy * dy, cc = fx * fx + fy * fy - c.r * c.r, disc = b * b - cc;
+      if (disc < 0.0) continue;
+      const double t = -b - std::sqrt(disc);
+      if (t > 0.0) best = std::min(best, t);
+    }
+    for (const Segment& s : segs) {
+      const double ex = s.x1 - s.x0, ey = s.y1 - s.y0;
+      const double den = dx * ey - dy * ex;
+      if (std::fabs(den) < 1e-12) continue;
+      const double t = ((s.x0 - sensor.x) * ey - (s.y0 - sensor.y) * ex) / den;
+      const double u = ((s.x0 - sensor.x) * dy - (s.y0 - sensor.y) * dx) / den;
+      if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+    }
+    if (best < 6.0) points[i] = {sensor.x + best * dx, sensor.y + best * dy};
+  }
+  return points;
+}
+
+std::vector<Segment> Box(double cx, double cy, double half) {
+  return {{cx - half, cy - half, cx + half, cy - half}, {cx + half, cy - half, cx + half, cy + half},
+          {cx + half, cy + half, cx - half, cy + half}, {cx - half, cy + half, cx - half, cy - half}};
+}
+
+TEST(MovingObstacleTracker, AWalkingPersonIsTrackedWithItsVelocity) {
+  MovingObstacleTracker tracker;
+  const std::vector<Segment> wall = {{-5.0, 1.5, 8.0, 1.5}};
+  for (int k = 0; k < 8; ++k) {
+    const double t = k / 7.0;
+    tracker.Update(t, {0.0, 0.0}, Scan({0.0, 0.0}, {{3.0 - 0.9 * t, 0.3, 0.22}}, wall));
+  }
+  const std::vector<MovingObstacle> movers = tracker.Movers();
+  ASSERT_EQ(movers.size(), 1u);
+  const double t = 7 / 7.0;
+  EXPECT_NEAR(movers[0].vx, -0.9, 0.1);
+  EXPECT_NEAR(movers[0].vy, 0.0, 0.1);
+  // The centroid of the visible arc lies between the body's centre and the sensor.
+  EXPECT_LT(std::hypot(movers[0].x - (3.0 - 0.9 * t), movers[0].y - 0.3), 0.22);
+  EXPECT_GE(movers[0].radius, 0.2);
+}
+
+TEST(MovingObstacleTracker, StaticThingsSeenFromAMovingRobotAreNotMovers) {
+  MovingObstacleTracker tracker;
+  std::vector<Segment> world = Box(2.5, 0.8, 0.2);  // the test room's cardboard box
+  const std::vector<Segment> walls = {{-5.0, 1.5, 8.0, 1.5}, {-5.0, -1.5, 8.0, -1.5}};
+  world.insert(world.end(), walls.begin(), walls.end());
+  const std::vector<Circle> pillar = {{1.5, -0.9, 0.1}};  // a table leg
+  for (int k = 0; k < 21; ++k) {
+    const double t = k / 7.0;
+    const Point2 sensor{0.5 * t, 0.0};  // the robot drives past at 0.5 m/s
+    tracker.Update(t, sensor, Scan(sensor, pillar, world));
+    EXPECT_TRUE(tracker.Movers().empty()) << "scan " << k;
+  }
+  EXPECT_GT(tracker.track_count(), 0u);  // the box and the leg are tracked, as standing still
+}
+
+TEST(MovingObstacleTracker, AClusterAcrossTheFirstAndLastBeamIsOne) {
+  MovingObstacleTracker tracker;
+  // Directly behind the robot: beam 0 (-pi) and beam 359 (+179 deg) both hit the person.
+  tracker.Update(0.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{-1.5, 0.0, 0.22}}, {}));
+  EXPECT_EQ(tracker.track_count(), 1u);
+}
+
+TEST(MovingObstacleTracker, ATrackNotSeenForLongIsDropped) {
+  MovingObstacleTracker tracker;
+  for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{2.0 + 0.1 * k, 0.0, 0.22}}, {}));
+  EXPECT_EQ(tracker.Movers().size(), 1u);
+  tracker.Update(2.0, {0.0, 0.0}, Scan({0.0, 0.0}, {}, {}));
+  EXPECT_TRUE(tracker.Movers().empty());
+  EXPECT_EQ(tracker.track_count(), 0u);
+}
+
+// Closed loop in a 2.5 m corridor (the imvs_office corridor's width): the robot drives east to a goal 8 m away,
+// a person walks west towards it at 0.9 m/s slightly off the corridor's centre, and does not give way (the
+// simulator's people never do). The costmap holds the walls and the person's current echoes, as the node's
+// obstacle layer does; DWA gets the tracker's movers. Returns the smallest gap between robot and person [m]
+// and whether the robot got to the goal's neighbourhood.
+struct CorridorRun {
+  double min_gap = std::numeric_limits<double>::infinity();
+  double min_gap_moving = std::numeric_limits<double>::infinity();  // while the robot was commanded to move
+  bool arrived = false;
+};
+
+CorridorRun RunCorridor(bool predict, double person_y) {
+  const double kRobot = 0.18, kPerson = 0.22;
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.origin_x = -1.0;
+  g.origin_y = -1.5;
+  g.width = 220;
+  g.height = 60;
+  const std::vector<Segment> walls = {{-1.0, 1.25, 10.0, 1.25}, {-1.0, -1.25, 10.0, -1.25}};
+  std::vector<Point2> plan;
+  for (int i = 0; i <= 80; ++i) plan.push_back({0.1 * i, 0.0});
+  DwaConfig config;
+  DwaPlanner dwa(config);
+  MovingObstacleTracker tracker;
+  Pose2 robot{0.0, 0.0, 0.0};
+  Velocity vel;
+  CorridorRun run;
+  InflationConfig inflation;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.1 * k;
+    const Circle person{7.0 - 0.9 * t, person_y, kPerson};
+    const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
+    CostGrid grid;
+    grid.Reset(g, kFree);
+    for (int mx = 0; mx < g.width; ++mx) {
+      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;  // walls at y = +-1.25
+    }
+    for (const Point2& p : scan) {
+      int mx, my;
+      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+    Inflate(inflation, &grid);
+    tracker.Update(t, {robot.x, robot.y}, scan);
+    dwa.SetMovers(predict ? tracker.Movers() : std::vector<MovingObstacle>());
+    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    vel = r.ok ? r.cmd : Velocity();
+    // The base follows the command for one period, then the person steps.
+    for (int s = 0; s < 10; ++s) {
+      const double dt = 0.01, tt = t + s * dt;
+      Pose2 next = robot;
+      next.x += vel.v * dt * std::cos(robot.yaw);
+      next.y += vel.v * dt * std::sin(robot.yaw);
+      next.yaw += vel.w * dt;
+      const double gap = std::hypot(next.x - (7.0 - 0.9 * tt), next.y - person_y) - kRobot - kPerson;
+      if (gap < 0.0 && vel.v > 0.0) break;  // the simulator stops a robot at contact
+      robot = next;
+      run.min_gap = std::min(run.min_gap, std::hypot(robot.x - (7.0 - 0.9 * tt), robot.y - person_y) - kRobot - kPerson);
+      if (std::fabs(vel.v) > 1e-3 || std::fabs(vel.w) > 1e-3) run.min_gap_moving = std::min(run.min_gap_moving, gap);
+    }
+    if (std::hypot(robot.x - 8.0, robot.y) < 0.3) {
+      run.arrived = true;
+      break;
+    }
+  }
+  return run;
+}
+
+TEST(MovingObstacleTracker, DwaWithPredictionGivesWayToAPersonWalkingTowardsTheRobot) {
+  for (double person_y : {0.0, 0.2, -0.3}) {
+    const CorridorRun with = RunCorridor(true, person_y);
+    EXPECT_GT(with.min_gap, 0.0) << "person at y " << person_y;
+    EXPECT_TRUE(with.arrived) << "person at y " << person_y;
+  }
+}
+
+TEST(MovingObstacleTracker, WithoutPredictionTheSameEncounterEndsInContact) {
+  // The root cause of the office contacts: a costmap of where the person is now lets DWA choose arcs that are
+  // free now and taken by the person a second later.
+  int contacts = 0;
+  for (double person_y : {0.0, 0.2, -0.3}) contacts += RunCorridor(false, person_y).min_gap_moving < 0.01;
+  EXPECT_GT(contacts, 0);
+}
+
+}  // namespace
+}  // namespace iana_move_base
