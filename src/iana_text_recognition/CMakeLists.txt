@@ -5,7 +5,7 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS nodes/text_recognition_node nodes/door_sign_mapper benchmark/sim_sign_tour_driver
+catkin_install_python(PROGRAMS nodes/text_recognition_node nodes/door_sign_mapper benchmark/sim_sign_tour_driver benchmark/full_exploration_driver
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -19,5 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/integration/text_recognition.test)
   add_rostest(test/integration/door_sign_mapper.test)
   add_rostest(test/integration/door_sign_viewpoints.test)
+  add_rostest(test/integration/door_sign_graph_nodes.test)
   add_rostest(test/integration/sim_door_sign.test)
 endif()

@@ -169,3 +169,31 @@ def test_find_label_by_room_or_name():
     assert find_label(labels, '  institut für  4D-Technologien').kind == KIND_NAME_LINE
     assert find_label(labels, 'Institut fur 4D-Technologien') is not None  # typed without umlaut
     assert find_label(labels, '5.2H12') is None
+
+
+def test_sightings_without_name_lines_do_not_vote_against_them_and_fragments_are_dropped():
+    signs = DoorSignMap(FusionConfig())
+    lines = ('Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Prof. Dr. Anna Müller')
+    # Read from afar while exploring: only the big room number, five times.
+    for i in range(5):
+        signs.add(sighting(4.0 + 0.01 * i, 3.95, lines=()))
+    # At the viewpoint: the lines twice, once with the last row split into a fragment, and one misreading.
+    signs.add(sighting(4.0, 3.95, lines=lines))
+    signs.add(sighting(4.0, 3.95, lines=lines[:2] + ('Dr.', 'Anna Müller')))
+    signs.add(sighting(4.0, 3.95, lines=lines[:2] + ('Prof. Dr. Anna Mller',)))
+    sign = signs.signs[0]
+    assert sign.sightings == 8 and sign.line_sightings == 3
+    # 'Prof. Dr. Anna Müller' is in 1 of 3 line readings (below 50 %), like its fragments: none is kept.
+    assert sign.name_lines(0.5) == list(lines[:2])
+    signs.add(sighting(4.0, 3.95, lines=lines))
+    assert sign.name_lines(0.5) == list(lines)  # 2 of 4; 'Dr.' (1 of 4) would be a fragment anyway
+    # The last row read whole and, from a detector split, its fragment too.
+    signs.add(sighting(4.0, 3.95, lines=lines + ('Dr.',)))
+    signs.add(sighting(4.0, 3.95, lines=lines + ('Dr.',)))
+    assert sign.line_counts['Dr.'] == 3 and sign.line_sightings == 6
+    assert sign.name_lines(0.5) == list(lines)  # 'Dr.': 3 of 6 readings, but part of a longer kept line
+    # Stored and loaded: the count survives; files without it count every sighting (their old rule).
+    data = signs.to_dict()
+    assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].name_lines(0.5) == list(lines)
+    del data['signs'][0]['line_sightings']
+    assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].line_sightings == sign.sightings

@@ -4,6 +4,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
 
+from . import graph_anchoring
 from .lexicon import normalize_spaces
 
 KIND_ROOM_NUMBER = 0  # iana_msgs/MapLabel values
@@ -48,12 +49,14 @@ class FusedSign:
     approach_y: float = 0.0
     weight: float = 0.0
     sightings: int = 0
+    line_sightings: int = 0        # sightings that read any name line: the votes a line's support is counted in
     stamp: float = 0.0
     travel: float = 0.0            # m of odometry travel at the newest sighting: how much a map correction moves it
     room_votes: Dict[str, float] = field(default_factory=dict)
     line_votes: Dict[str, float] = field(default_factory=dict)
     line_counts: Dict[str, int] = field(default_factory=dict)
     line_order: Dict[str, float] = field(default_factory=dict)  # mean index on the sign: keeps the top-down order
+    anchor: Optional[graph_anchoring.Anchor] = None  # SLAM node it follows; not stored (ids die with the map)
 
     @property
     def yaw(self) -> float:
@@ -74,8 +77,14 @@ class FusedSign:
         return max(sorted(self.room_votes), key=lambda r: self.room_votes[r])
 
     def name_lines(self, min_support: float) -> List[str]:
-        kept = [line for line, count in self.line_counts.items() if count >= min_support * self.sightings]
-        return sorted(kept, key=lambda line: (self.line_order[line], line))
+        """Lines read in at least `min_support` of the sightings that read lines at all.
+
+        A sighting from afar or at a slant often reads only the big room number: it says nothing against the
+        lines. A kept line that is part of a longer kept line ('Dr.' of 'Prof. Dr. Anna Müller', a row read
+        before it was joined) is a fragment of it, not a line of its own."""
+        kept = [line for line, count in self.line_counts.items() if count >= min_support * self.line_sightings]
+        whole = [line for line in kept if not any(line != other and line in other for other in kept)]
+        return sorted(whole, key=lambda line: (self.line_order[line], line))
 
     def add(self, s: Sighting) -> None:
         w = max(1e-3, s.confidence)
@@ -89,6 +98,7 @@ class FusedSign:
         self.cos_yaw += w * math.cos(s.yaw)
         self.weight = total
         self.sightings += 1
+        self.line_sightings += 1 if s.name_lines else 0
         self.stamp = max(self.stamp, s.stamp)
         self.travel = max(self.travel, s.travel)
         if s.room_number:
@@ -121,6 +131,7 @@ class DoorSignMap:
         self.config = config
         self.signs: List[FusedSign] = []
         self._next_id = 1
+        self.graph: Optional[graph_anchoring.PoseGraphNodes] = None  # SLAM's latest nodes, if it publishes them
 
     def add(self, sighting: Sighting) -> FusedSign:
         """Adds a sighting to the nearest sign within the association radius, or starts a new sign."""
@@ -134,13 +145,40 @@ class DoorSignMap:
             self._next_id += 1
             self.signs.append(best)
         best.add(sighting)
+        node = self.graph.nearest_in_time(sighting.stamp) if self.graph is not None else None
+        if node is not None:
+            best.anchor = graph_anchoring.make_anchor(node, (best.x, best.y, best.yaw),
+                                                      (best.approach_x, best.approach_y, 0.0))
         return best
 
-    def correct(self, correction) -> List[FusedSign]:
-        """Moves every sign by its share of a map correction (map_correction.Correction); returns the moved ones."""
+    def update_graph(self, graph: graph_anchoring.PoseGraphNodes) -> List[FusedSign]:
+        """Takes SLAM's newest nodes; every anchored sign follows its node. Returns the signs that moved."""
+        self.graph = graph
         moved = []
         for sign in self.signs:
-            if correction.share(sign.travel) <= 0.0:
+            if sign.anchor is None:
+                continue
+            node = graph.same_node(sign.anchor)
+            if node is None:  # SLAM reset: the id is gone or means another scan now
+                sign.anchor = None
+                continue
+            (x, y, yaw), (ax, ay, _) = graph_anchoring.follow(sign.anchor, node)
+            if not (graph_anchoring.moved((x, y, yaw), (sign.x, sign.y, sign.yaw)) or
+                    graph_anchoring.moved((ax, ay, 0.0), (sign.approach_x, sign.approach_y, 0.0))):
+                continue
+            sign.x, sign.y, sign.approach_x, sign.approach_y = x, y, ax, ay
+            norm = math.hypot(sign.sin_yaw, sign.cos_yaw)
+            sign.sin_yaw, sign.cos_yaw = norm * math.sin(yaw), norm * math.cos(yaw)
+            moved.append(sign)
+        return moved
+
+    def correct(self, correction) -> List[FusedSign]:
+        """Moves every sign by its share of a map correction (map_correction.Correction); returns the moved ones.
+
+        Signs anchored to a graph node are left to update_graph: the node's move is the exact correction."""
+        moved = []
+        for sign in self.signs:
+            if sign.anchor is not None or correction.share(sign.travel) <= 0.0:
                 continue
             sign.x, sign.y, new_yaw = correction.apply(sign.x, sign.y, sign.yaw, sign.travel)
             sign.approach_x, sign.approach_y, _ = correction.apply(sign.approach_x, sign.approach_y, 0.0, sign.travel)
@@ -153,6 +191,7 @@ class DoorSignMap:
         """Signs loaded from disk belong to a map already optimised: no later correction of this run moves them."""
         for sign in self.signs:
             sign.travel = -1.0
+            sign.anchor = None
 
     def confirmed(self) -> List[FusedSign]:
         return [s for s in self.signs if s.sightings >= self.config.min_sightings]
@@ -195,13 +234,15 @@ _OPTIONAL_FLOATS = {'travel': 0.0}  # files written before map corrections exist
 
 def _sign_to_dict(sign: FusedSign) -> dict:
     data = {name: getattr(sign, name) for name in _FLOATS}
-    data.update(id=sign.id, sightings=sign.sightings, room_votes=sign.room_votes, line_votes=sign.line_votes,
+    data.update(id=sign.id, sightings=sign.sightings, line_sightings=sign.line_sightings, room_votes=sign.room_votes, line_votes=sign.line_votes,
                 line_counts=sign.line_counts, line_order=sign.line_order)
     return data
 
 
 def _sign_from_dict(data: dict) -> FusedSign:
     sign = FusedSign(id=int(data['id']), sightings=int(data['sightings']))
+    # Files written before line_sightings existed: every sighting counted (the rule they were made with).
+    sign.line_sightings = int(data.get('line_sightings', sign.sightings))
     for name in _FLOATS:
         value = float(data[name]) if name in data else _OPTIONAL_FLOATS[name]  # KeyError: corrupt
         if not math.isfinite(value):

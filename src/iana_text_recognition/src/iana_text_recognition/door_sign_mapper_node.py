@@ -1,5 +1,6 @@
 """ROS wrapper of the door-sign mapper: texts_in_image + camera model + TF + map -> door_signs, map_labels,
-sign viewpoints for the controller's ReadSign task, and re-placed signs when SLAM's map->odom jumps.
+sign viewpoints for the controller's ReadSign task, and signs that follow SLAM's corrections: anchored to
+its pose-graph nodes (slam/graph_nodes), or, for signs without a node, re-placed when map->odom jumps.
 
 All state (grid, camera model, signs, visited viewpoints, correction tracker) has one owner, this node,
 behind one lock; the callbacks are short (a ray march, a door search of tens of ms), so no worker thread.
@@ -15,12 +16,13 @@ from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import CameraInfo
 
-from iana_msgs.msg import DoorSign, MapLabel, MapLabels, TextsInImage
+from iana_msgs.msg import DoorSign, MapLabel, MapLabels, PoseGraphNodes, TextsInImage
 
 from . import label_store
 from .door_sign_fusion import DoorSignMap, FusionConfig, Sighting, group_texts
 from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, place_sign, quaternion_to_matrix,
                                  yaw_to_quaternion)
+from .graph_anchoring import GraphNode, PoseGraphNodes as GraphNodes
 from .map_correction import CorrectionConfig, CorrectionTracker
 from .sign_viewpoints import ViewpointConfig, find_viewpoints, pending
 
@@ -92,6 +94,7 @@ class DoorSignMapperNode:
         self.viewpoint_publisher = rospy.Publisher('iana/text_recognition/sign_viewpoints', PoseArray, queue_size=1,
                                                    latch=True)
         rospy.Subscriber('map', OccupancyGrid, self.on_map, queue_size=1)
+        rospy.Subscriber('slam/graph_nodes', PoseGraphNodes, self.on_graph_nodes, queue_size=1)
         rospy.Subscriber('iana/text_recognition/sign_viewpoint_visited', PoseStamped, self.on_visited, queue_size=10)
         rate = float(p.get('correction_rate_hz', 5.0))
         if rate > 0:
@@ -126,6 +129,30 @@ class DoorSignMapperNode:
             doors = find_viewpoints(grid, self.viewpoint_config)
             with self.lock:
                 self.doors = doors
+            self.publish_viewpoints()
+
+    def on_graph_nodes(self, message):
+        try:
+            if not (len(message.ids) == len(message.stamps) == len(message.poses)):
+                raise ValueError('%d ids, %d stamps, %d poses' % (len(message.ids), len(message.stamps),
+                                                                  len(message.poses)))
+            with self.lock:
+                map_frame = self.map_frame
+            if message.header.frame_id and message.header.frame_id != map_frame:
+                raise ValueError('nodes in frame %r, labels in %r' % (message.header.frame_id, map_frame))
+            graph = GraphNodes([GraphNode(int(i), s.to_sec(), p.position.x, p.position.y, _yaw(p.orientation))
+                                for i, s, p in zip(message.ids, message.stamps, message.poses)])
+        except ValueError as error:
+            rospy.logerr_throttle(10, 'door_sign_mapper: ignoring slam/graph_nodes: %s' % error)
+            return
+        with self.lock:
+            first = self.signs.graph is None
+            moved = self.signs.update_graph(graph)
+        if first:
+            rospy.loginfo('door_sign_mapper: SLAM publishes its graph (%d nodes): signs follow their nodes', len(graph))
+        if moved:
+            rospy.loginfo('door_sign_mapper: %d signs moved with their graph nodes', len(moved))
+            self.after_change(moved)
             self.publish_viewpoints()
 
     def on_visited(self, message):
