@@ -318,6 +318,10 @@ def test_unknown_cells_seen_over_free_cells_from_enough_views_are_seen_through()
     d = g.data.copy()
     d[1:-1, 33:35] = -1                 # unknown strip on the way: the lidar may not have looked there
     assert not seen_through_cells(Grid(d, RES), cells, VIEWS, 50, 3.0, views=6).any()
+    d = g.data.copy()
+    d[4:7, 39] = -1                     # a ragged end of the free area right before the cell does not matter
+    d[14:17, 39] = -1
+    assert seen_through_cells(Grid(d, RES), cells, VIEWS, 50, 3.0, views=6).all()
 
 
 def test_frontier_behind_glass_is_dropped_once_enough_past_poses_looked_at_it():

@@ -16,6 +16,7 @@ import threading
 import time
 
 import actionlib
+import numpy as np
 import rosgraph
 import rospy
 from geometry_msgs.msg import PoseStamped
@@ -180,6 +181,9 @@ def main():
             "cpu_s": cpu, "wall_s": wall, "load_avg": os.getloadavg(), "curve": curve,
         }
     map_picture(out + "_map.png", meter, explored, trajectory)
+    if explored is not None:           # the final SLAM map itself, for looking at frontiers offline
+        np.savez_compressed(out + "_slam_map.npz", data=explored.data.astype(np.int8), resolution=explored.resolution,
+                            origin=(explored.origin_x, explored.origin_y), trajectory=np.array(rec.trajectory))
     tmp = out + ".json.tmp"
     with open(tmp, "w") as f:
         json.dump(figures, f, indent=1)

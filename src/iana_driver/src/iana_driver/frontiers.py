@@ -222,8 +222,10 @@ def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, 
     vp = np.asarray(viewpoints, dtype=float)
     cxy = np.stack([grid.origin_x + (rc[:, 1] + 0.5) * res, grid.origin_y + (rc[:, 0] + 0.5) * res], axis=1)
     free = grid.free_mask(occupied_threshold)
+    unknown = grid.unknown_mask()
     h, w = free.shape
     samples = max(2, int(math.ceil(seen_range / (0.5 * res))))
+    edge = 2.0 * res       # m before the cell where unknown samples are allowed: SLAM's free area ends raggedly
     t = (np.arange(samples) + 0.5) / samples
     for start in range(0, len(cells), 512):           # bounds the (cells x viewpoints) distance matrix
         c = cxy[start:start + 512]
@@ -246,6 +248,10 @@ def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, 
             inside = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
             ok = np.zeros(rr.shape, dtype=bool)
             ok[inside] = free[rr[inside], cc[inside]]
+            near_end = (1.0 - t[None, :]) * dist[:, None] <= edge
+            ragged = np.zeros(rr.shape, dtype=bool)
+            ragged[inside] = unknown[rr[inside], cc[inside]]
+            ok |= near_end & ragged
             clear = np.all(ok | target, axis=1)
             clear_views += clear & (dist <= seen_range) & (dist > res)
         out[start:start + 512] = clear_views >= views
