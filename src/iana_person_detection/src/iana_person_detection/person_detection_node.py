@@ -1,11 +1,11 @@
 """ROS wrapper of PersonDetectionPipeline: camera images in, faces and person events out.
 
-The image callback only keeps the newest message; a worker thread processes it. rospy runs a
-subscriber's callback in the thread that reads its socket, so a callback that took the ~0.2 s of a
-frame would leave the next frames queued in the socket and in the publisher, and the node would work on
-an image that is already one or two frames old (measured: benchmark_node_latency.py). One lock guards
-the pipeline: the worker, the leave-check timer and the gallery timer all touch the tracker. Stored people come from the person data node's get_all_persons service (polled,
-so people added while the node runs are recognised), learnt vectors go to update_person_features.
+The image callback processes the frame in rospy's receiving thread (queue 1: frames that arrive
+meanwhile are dropped). A worker thread fed with the newest message was tried; at the machine's load
+of 19-26 both variants received images 1.2-3.7 s old (benchmark_node_latency.py, docs/benchmarks.md), so
+the simpler one was kept. One lock guards the pipeline: the image callback, the leave-check timer and
+the gallery timer all touch the tracker. Stored people come from the person data node's get_all_persons service (polled, so people
+added while the node runs are recognised), learnt vectors go to update_person_features.
 """
 
 import threading
@@ -96,11 +96,8 @@ class PersonDetectionNode:
         self.unknown_left_pub = rospy.Publisher("iana/person_detection/unknown/left", UnknownPersonLeft, queue_size=10)
         self.get_all = rospy.ServiceProxy("get_all_persons", GetAllPersons)
         self.update_features = rospy.ServiceProxy("update_person_features", UpdatePersonFeatures)
-        self._newest = None
-        self._newest_cond = threading.Condition()
-        threading.Thread(target=self._work, name="person_detection_worker", daemon=True).start()
         # queue 1 + a large buffer: otherwise rospy keeps stale 1280x720 frames in its socket buffer.
-        rospy.Subscriber("wide_camera/image_raw", Image, self.receive_image, queue_size=1, buff_size=2 ** 25)
+        rospy.Subscriber("wide_camera/image_raw", Image, self.handle_image, queue_size=1, buff_size=2 ** 25)
         rospy.Timer(rospy.Duration(0.25), self.check_left)
         period = float(rospy.get_param("~gallery_refresh_period_sec", 5.0))
         rospy.Timer(rospy.Duration(1.0), self.refresh_gallery, oneshot=True)
@@ -117,24 +114,6 @@ class PersonDetectionNode:
                                                 gallery_ready=self.gallery_loaded)
         rospy.loginfo("person detection ready (detector %s, scale %.2f)",
                       self.config.detector.detector, self.config.detector.scale_factor)
-
-    def receive_image(self, msg: Image):
-        """Keeps only the newest image; an unprocessed older one is dropped."""
-        with self._newest_cond:
-            self._newest = msg
-            self._newest_cond.notify()
-
-    def _work(self):
-        while not rospy.is_shutdown():
-            with self._newest_cond:
-                while self._newest is None and not rospy.is_shutdown():
-                    self._newest_cond.wait(0.5)
-                msg, self._newest = self._newest, None
-            if msg is not None:
-                try:
-                    self.handle_image(msg)
-                except Exception as error:   # the worker must survive any bad frame
-                    rospy.logerr_throttle(5.0, "person detection failed on an image: %r" % error)
 
     def handle_image(self, msg: Image):
         if self.pipeline is None:
