@@ -122,7 +122,7 @@ class Events:
         """The first event on one of topics received after start, or None."""
         deadline = time.time() + timeout
         with self.cond:
-            while time.time() < deadline:
+            while time.time() < deadline and not rospy.is_shutdown():
                 for entry in self.log:
                     if entry[0] >= start and entry[1] in topics:
                         return entry
@@ -184,13 +184,17 @@ def main():
     rows = []
     idle_cpu, idle_frames, held_cpu, held_frames = 0.0, 0, 0.0, 0
     for number, (truth, photo) in enumerate(trials):
+        if rospy.is_shutdown():   # SIGINT / SIGTERM: rospy's handler only flags the shutdown
+            break
         face_from = 2 + int(rng.integers(0, 3))
         frames = [to_msg(f) for f in scene(background, photo, face_from + 40, face_from, rng)]
         start = rospy.Time.now().to_sec()
         camera.play(frames, face_from)
-        while camera.first_face_stamp is None:
+        while camera.first_face_stamp is None and not rospy.is_shutdown():
             time.sleep(0.01)
         first = camera.first_face_stamp
+        if first is None:
+            break
         cpu_face = node_cpu(pid)
         entry = events.wait(start, ("iana/person_detection/known/entered", "iana/person_detection/unknown/entered"), 10.0)
         cpu_event = node_cpu(pid)
@@ -239,6 +243,8 @@ def main():
     print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
     for label, want_known in (("known", True), ("strangers", False)):
         part = [r for r in rows if (r[0] is not None) == want_known]
+        if not part:
+            continue
         latencies = np.array([r[2] for r in part])
         correct = sum(1 for r in part if (r[1] == r[0]) if want_known) if want_known else \
             sum(1 for r in part if r[1] is None)
