@@ -27,7 +27,8 @@ max_goal_cost: 99                # move_base global costmap value (0..100): 99 i
 goal_search: 0.8                 # m a goal may move away from its frontier to leave move_base's inscribed zone
                                  # or the clearance zones below (a narrow gap's frontier gets a goal beside it)
 goal_unknown_clearance: 0.3      # m from a goal to the nearest unknown cell: the 0.18 m body stays on known cells
-                                 # (behind glass the unknown begins at the window, which no map holds)
+                                 # (behind glass the unknown begins at the window, which no map holds); 0.6 m (with
+                                 # gain_weight 1.5) lost a doorway in houseexpo_4fe5 (77 % instead of 97 %)
 goal_clearance: 0.35             # m from a goal to the nearest occupied cell: no goals in gaps the robot barely fits
                                  # (0.6 m desk-to-window strip: minutes of oscillating and bumping there)
 stuck_timeout: 30.0              # s within stuck_radius while driving to goals -> random escape drive (thesis 3.8.4)

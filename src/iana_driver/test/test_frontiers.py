@@ -422,3 +422,13 @@ def test_a_goal_chosen_within_reach_is_left_to_move_base():
     goal = ex.update(g, pose, 0.0).goal
     assert math.hypot(goal[0] - pose[0], goal[1] - pose[1]) < 0.8
     assert ex.update(g, pose, 1.0).goal == goal and ex.goals_reached == 0
+
+
+def test_small_first_map_without_clear_goal_cells_still_gets_goals():
+    # the first map of a standing robot: a 1.2 m known square in unknown space; no cell is 0.6 m from the unknown
+    d = np.full((40, 40), -1, dtype=np.int16)
+    d[14:26, 14:26] = 0
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_unknown_clearance=0.6,
+                                                 goal_search=1.0, complete_confirmations=1))
+    dec = ex.update(grid(d), (2.0, 2.0, 0.0), 0.0)
+    assert dec.kind == GOAL                    # not COMPLETE: the looser goal rule places one

@@ -12,6 +12,8 @@ progress_timeout s blacklists it as well (explore_lite's rule).
 """
 import math
 import random
+
+import numpy as np
 from dataclasses import dataclass, field
 
 from iana_driver.frontiers import grow, blocked_by_costmap, detect_frontiers
@@ -162,6 +164,7 @@ class FrontierExplorer:
             self.trail.append((now, pose[0], pose[1]))
         viewpoints = [(x, y) for t, x, y in self.trail if t <= now - self.cfg.seen_delay]
         blocked = blocked_by_costmap(grid, costmap, self.cfg.max_goal_cost) if costmap is not None else None
+        fallback = blocked if blocked is not None else np.zeros(grid.data.shape, dtype=bool)
         if self.cfg.goal_unknown_clearance > 0:
             # A goal on the last free cell before the unknown put the robot's body into it; behind glass that is
             # the window itself, which neither the map nor the costmap holds (seen: the robot pushed against
@@ -180,7 +183,7 @@ class FrontierExplorer:
         frontiers, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold,
                                             self.cfg.robot_radius, self.cfg.min_frontier_size,
                                             self.cfg.snap_radius, blocked, self.cfg.goal_search,
-                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views)
+                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback)
         frontiers = [f for f in frontiers if not self.given_up.contains(f.goal)]
         self.frontiers = frontiers
         if reach.start is None:

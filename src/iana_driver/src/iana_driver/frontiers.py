@@ -167,9 +167,11 @@ def _goal_cell(members, reach, centroid_rc, goal_blocked, search_cells):
     return None
 
 
-def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2):
+def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2, fallback_blocked=None):
     """8-connected clusters of frontier cells of at least min_size (m); one goal per cluster, not on a
-    goal_blocked cell (searched up to goal_search m from the cluster); clusters without a goal are dropped."""
+    goal_blocked cell (searched up to goal_search m from the cluster), else not on a fallback_blocked cell
+    (the looser rule: a small first map has no cell far enough from the unknown, and the explorer declared
+    "complete" after 12 s); clusters without a goal are dropped."""
     cells = set(reach.frontier_cells)
     frontiers = []
     res = grid.resolution
@@ -190,8 +192,10 @@ def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2)
         rows = np.array([m[0] for m in members], dtype=float)
         cols = np.array([m[1] for m in members], dtype=float)
         cr, cc = rows.mean(), cols.mean()
-        best = _goal_cell(members, reach, (cr, cc), goal_blocked,
-                          max(1, int(math.ceil(goal_search / res))))
+        search = max(1, int(math.ceil(goal_search / res)))
+        best = _goal_cell(members, reach, (cr, cc), goal_blocked, search)
+        if best is None and fallback_blocked is not None:
+            best = _goal_cell(members, reach, (cr, cc), fallback_blocked, search)
         if best is None:
             continue
         frontiers.append(Frontier(
@@ -260,7 +264,7 @@ def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, 
 
 def detect_frontiers(grid, robot_xy, occupied_threshold=50, robot_radius=0.22, min_size=0.3,
                      snap_radius=0.3, goal_blocked=None, goal_search=0.2, viewpoints=None, seen_range=0.0,
-                     seen_views=6):
+                     seen_views=6, fallback_blocked=None):
     """Clusters reachable from robot_xy (m); (frontiers, Reachability). goal_blocked: see cluster_frontiers.
     viewpoints: past robot positions (x, y) the map already holds the scans of; frontier cells one of them
     looked at over free cells within seen_range m are dropped (see seen_through_cells)."""
@@ -270,4 +274,4 @@ def detect_frontiers(grid, robot_xy, occupied_threshold=50, robot_radius=0.22, m
         seen = seen_through_cells(grid, reach.frontier_cells, viewpoints, occupied_threshold, seen_range,
                                   seen_views)
         reach.frontier_cells = [c for c, s in zip(reach.frontier_cells, seen) if not s]
-    return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search), reach
+    return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search, fallback_blocked), reach
