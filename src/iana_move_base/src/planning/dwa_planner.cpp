@@ -223,10 +223,13 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
   // forward arc blocked, turned away, and back again, for ever (test_room_obstacles, seen in the benchmark).
   GoalDistanceField(costmap, lg);
 
-  const double v_lo = std::max(config_.min_vel_x, current.v - config_.acc_lim_x * dt);
-  const double v_hi = std::min(config_.max_vel_x, current.v + config_.acc_lim_x * dt);
-  const double w_lo = std::max(-config_.max_vel_theta, current.w - config_.acc_lim_theta * dt);
-  const double w_hi = std::min(config_.max_vel_theta, current.w + config_.acc_lim_theta * dt);
+  // Both window ends are clamped into the limits: measured odometry faster than max_vel_x (a push, a slope,
+  // encoder noise) would otherwise put the lower end above the upper one and sample speeds above the limit.
+  auto clamp = [](double x, double lo, double hi) { return std::min(hi, std::max(lo, x)); };
+  const double v_lo = clamp(current.v - config_.acc_lim_x * dt, config_.min_vel_x, config_.max_vel_x);
+  const double v_hi = clamp(current.v + config_.acc_lim_x * dt, config_.min_vel_x, config_.max_vel_x);
+  const double w_lo = clamp(current.w - config_.acc_lim_theta * dt, -config_.max_vel_theta, config_.max_vel_theta);
+  const double w_hi = clamp(current.w + config_.acc_lim_theta * dt, -config_.max_vel_theta, config_.max_vel_theta);
   const int nv = std::max(1, config_.vx_samples), nw = std::max(1, config_.vth_samples);
   double best_score = std::numeric_limits<double>::infinity();
   int blocked_by_movers = 0;

@@ -241,6 +241,22 @@ TEST(DwaPlanner, RespectsTheDynamicWindow) {
   EXPECT_LE(std::fabs(r.cmd.w - 0.3), c.acc_lim_theta * c.control_period + 1e-9);
 }
 
+TEST(DwaPlanner, MeasuredSpeedAboveTheLimitsNeverYieldsACommandAboveThem) {
+  // Odometry can read faster than the limits (seen with the Kobuki emulator: 2x the true speed in one frame).
+  Scene scene;
+  scene.Finish();
+  DwaConfig c;
+  DwaPlanner dwa(c);
+  for (const Velocity current : {Velocity{c.max_vel_x + 0.4, 0.0}, Velocity{0.3, c.max_vel_theta + 1.5},
+                                 Velocity{0.3, -c.max_vel_theta - 1.5}, Velocity{c.min_vel_x - 0.5, 0.0}}) {
+    const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, 0}, current, StraightPlan({0, 0}, {1.8, 0.0}), 0.0);
+    if (!r.ok) continue;  // stopping is allowed; a command beyond the limits is not
+    EXPECT_LE(r.cmd.v, c.max_vel_x + 1e-9) << current.v << " " << current.w;
+    EXPECT_GE(r.cmd.v, std::min(0.0, c.min_vel_x) - 1e-9) << current.v << " " << current.w;
+    EXPECT_LE(std::fabs(r.cmd.w), std::max(c.max_vel_theta, c.min_in_place_vel_theta) + 1e-9) << current.w;
+  }
+}
+
 TEST(DwaPlanner, AtTheGoalTurnsInPlaceToTheGoalYawThenReportsSuccess) {
   Scene scene;
   scene.Finish();
