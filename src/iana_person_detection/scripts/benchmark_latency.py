@@ -147,6 +147,19 @@ def run_wall(pipeline, frames, face_from):
     return event, embedded, dropped, stages
 
 
+def split_gallery(lfw, seed):
+    """The gallery's photos by person, the 18 enrolled and 9 stranger identities (seeded), and the rng after it."""
+    lines = [l.split("\t") for l in open(os.path.join(lfw, "gallery.txt")).read().splitlines()
+             if l and not l.startswith("#")]
+    by_person = {}
+    for person, rel in lines:
+        by_person.setdefault(person, []).append(rel)
+    people = sorted(by_person)
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(len(people))
+    return by_person, [people[i] for i in order[9:]], [people[i] for i in order[:9]], rng
+
+
 def load(lfw, rel):
     return cv2.cvtColor(cv2.imread(os.path.join(lfw, rel)), cv2.COLOR_BGR2RGB)
 
@@ -173,15 +186,7 @@ def main():
     parser.add_argument("--variants", default="", help="comma-separated indices into VARIANTS (default: all)")
     parser.add_argument("--clock", choices=("cpu", "wall"), default="cpu")
     args = parser.parse_args()
-    lines = [l.split("\t") for l in open(os.path.join(args.lfw, "gallery.txt")).read().splitlines()
-             if l and not l.startswith("#")]
-    by_person = {}
-    for person, rel in lines:
-        by_person.setdefault(person, []).append(rel)
-    people = sorted(by_person)
-    rng = np.random.default_rng(args.seed)
-    order = rng.permutation(len(people))
-    known, unknown = [people[i] for i in order[9:]], [people[i] for i in order[:9]]
+    by_person, known, unknown, rng = split_gallery(args.lfw, args.seed)
     embedder = FaceEmbedder()
     # Enrolment vectors from lfw_embeddings.py's cache (the same embedder on the HOG box of each photo).
     cache = np.load(args.cache)

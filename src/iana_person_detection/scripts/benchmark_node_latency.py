@@ -37,7 +37,7 @@ except ImportError:  # pragma: no cover
     from xmlrpclib import ServerProxy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_latency import PERIOD, load, scene  # noqa: E402
+from benchmark_latency import PERIOD, load, scene, split_gallery  # noqa: E402
 
 TICK = os.sysconf("SC_CLK_TCK")
 
@@ -140,15 +140,7 @@ def main():
     parser.add_argument("--hold", type=float, default=2.0, help="s a known face stays after its event")
     args = parser.parse_args(rospy.myargv()[1:])
     rospy.init_node("benchmark_node_latency")
-    lines = [l.split("\t") for l in open(os.path.join(args.lfw, "gallery.txt")).read().splitlines()
-             if l and not l.startswith("#")]
-    by_person = {}
-    for person, rel in lines:
-        by_person.setdefault(person, []).append(rel)
-    people = sorted(by_person)
-    rng = np.random.default_rng(args.seed)
-    order = rng.permutation(len(people))
-    known, unknown = [people[i] for i in order[9:]], [people[i] for i in order[:9]]
+    by_person, known, unknown, rng = split_gallery(args.lfw, args.seed)
     cache = np.load(args.cache)
     index = {p: i for i, p in enumerate(cache["paths"])}
     rospy.wait_for_service("add_person", timeout=60)
