@@ -32,13 +32,23 @@ class NavigationActions(unittest.TestCase):
         cls.go_to = actionlib.SimpleActionClient("iana/navigation/go_to", msg.GoToAction)
         for c in (cls.explore, cls.random, cls.go_to):
             assert c.wait_for_server(rospy.Duration(60.0)), "navigation action server missing"
+        # The first test must not race the fakes' start-up on a loaded machine (CI failed test_explore_cancel
+        # once): wait until the fake drivers serve, and give iana_navigation's own clients time to connect.
+        from move_base_msgs.msg import MoveBaseAction
+        for name, action in (("move_base", MoveBaseAction), ("iana/driver/explore_frontier", msg.ExploreAction),
+                             ("iana/driver/explore_random", msg.ExploreRandomAction)):
+            assert actionlib.SimpleActionClient(name, action).wait_for_server(rospy.Duration(60.0)), \
+                "fake driver %s missing" % name
+        end = rospy.Time.now() + rospy.Duration(60.0)
+        while not rospy.has_param("fake_drivers/history") and rospy.Time.now() < end:
+            rospy.sleep(0.1)
 
     def tearDown(self):
         self.assertEqual(rospy.get_param("fake_drivers/max_active"), 1, "two drivers were active at once")
 
     def wait_started(self, name, before):
         """Until the fake driver `name` has started a goal after `before` goals in its history."""
-        end = rospy.Time.now() + rospy.Duration(10.0)
+        end = rospy.Time.now() + rospy.Duration(30.0)
         while rospy.Time.now() < end:
             history = rospy.get_param("fake_drivers/history")
             if len(history) > before and history[-1] == name:
