@@ -50,3 +50,8 @@ sign_dwell_sec: 6.0
 # m. Viewpoints closer than this are one viewpoint (a sign re-estimated from new views moves
 # its viewpoint by centimetres; it must not cause a second detour).
 sign_viewpoint_radius: 0.5
+
+# ReadSigns of one viewpoint in all. A viewpoint that had its ReadSign, left the list and came
+# back is read again (text recognition re-offers a sign it read only once); the cap keeps a
+# flickering list from sending the robot back forever.
+sign_max_reads: 3

@@ -236,3 +236,54 @@ def test_sign_viewpoints_radius():
     signs.claim(SIGN_A)
     assert signs.next_unclaimed() is SIGN_B
     assert signs.is_listed(Pose("map", 2.4, 1.0)) and not signs.is_listed(Pose("map", 2.6, 1.0))
+
+
+def test_a_viewpoint_that_left_the_list_and_came_back_is_read_again_up_to_the_cap(phrases):
+    rig = Rig(phrases, sign_max_reads=2)
+    rig.explore()
+    rig.controller.sign_viewpoints([SIGN_A])
+    rig.tick()
+    rig.arrive()
+    rig.tick(1.0, times=7)  # dwell over, not read
+    assert rig.visited == [SIGN_A] and rig.running().type_name == "Explore"
+    rig.controller.sign_viewpoints([SIGN_A])  # republished without a break: no second detour
+    rig.tick(times=3)
+    assert rig.running().type_name == "Explore"
+    rig.controller.sign_viewpoints([])        # text recognition dropped it after the visit ...
+    rig.tick()
+    again = Pose("map", SIGN_A.x + 0.1, SIGN_A.y, qz=SIGN_A.qz, qw=SIGN_A.qw)
+    rig.controller.sign_viewpoints([again])   # ... and offers it again: the sign was read only once
+    rig.tick()
+    second = rig.running()
+    assert second.type_name == "ReadSign" and second.viewpoint is again
+    assert rig.ports.go_to.last.goal.pose.x == pytest.approx(2.1)
+    rig.arrive()
+    rig.tick(1.0, times=7)
+    assert rig.visited == [SIGN_A, again] and rig.running().type_name == "Explore"
+    rig.controller.sign_viewpoints([])
+    rig.controller.sign_viewpoints([SIGN_A])  # a third listing: the cap of 2 is reached
+    rig.tick(times=3)
+    assert rig.running().type_name == "Explore"
+    assert len([t for t in rig.finished if t.type_name == "ReadSign"]) == 2
+
+
+def test_sign_viewpoints_claims_are_released_only_by_leaving_the_list():
+    signs = SignViewpoints(0.5, max_reads=3)
+    signs.update([SIGN_A, SIGN_B])
+    signs.claim(SIGN_A)
+    signs.update([SIGN_A, SIGN_B])
+    assert signs.next_unclaimed() is SIGN_B
+    signs.claim(SIGN_B)
+    signs.update([SIGN_B])            # A left: B keeps its claim
+    signs.update([SIGN_A, SIGN_B])
+    assert signs.next_unclaimed() is SIGN_A
+    signs.claim(SIGN_A)
+    assert signs.next_unclaimed() is None
+    for _ in range(2):                # reads 2 and 3 of A happened; the 4th is never offered
+        signs.update([])
+        signs.update([SIGN_A])
+        if signs.next_unclaimed() is not None:
+            signs.claim(SIGN_A)
+    signs.update([])
+    signs.update([SIGN_A])
+    assert signs.next_unclaimed() is None

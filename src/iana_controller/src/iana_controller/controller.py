@@ -36,6 +36,7 @@ class ControllerConfig:
     read_signs_while_exploring: bool = True
     sign_dwell: float = 6.0       # s ReadSign waits at a viewpoint for the sign to be read
     sign_radius: float = 0.5      # m viewpoints closer than this are the same one
+    sign_max_reads: int = 3       # ReadSigns of one viewpoint that left the list and came back
 
 
 # Tasks a ReadSign may interrupt (interrupt_rules agrees); it is only offered while one runs.
@@ -54,7 +55,7 @@ class Controller:
         self._present_known = set()   # person ids (database) currently in view
         self._present_unknown = set()  # tracker ids currently in view
         self._named = {}  # tracker id -> (database id, name) of unknown persons stored while in view
-        self._signs = SignViewpoints(config.sign_radius)
+        self._signs = SignViewpoints(config.sign_radius, config.sign_max_reads)
 
     # ---------------------------------------------------------------- user commands
     def explore(self, until, now):
@@ -151,7 +152,7 @@ class Controller:
         viewpoint = self._signs.next_unclaimed()
         if viewpoint is None:
             return
-        self._signs.claim(viewpoint)  # at most one ReadSign per viewpoint, however it ends
+        self._signs.claim(viewpoint)  # one ReadSign per listing of a viewpoint, however it ends
         self._system.submit(ReadSignTask(viewpoint, self._ports.go_to, self._config.server_timeout,
                                          self._config.sign_dwell,
                                          lambda: self._signs.is_listed(viewpoint), self._sign_visited), now)

@@ -182,10 +182,11 @@ class ControllerNode:
                                   float(rospy.get_param("~name_timeout_sec", 60.0)),
                                   bool(rospy.get_param("~read_signs_while_exploring", True)),
                                   float(rospy.get_param("~sign_dwell_sec", 6.0)),
-                                  float(rospy.get_param("~sign_viewpoint_radius", 0.5)))
+                                  float(rospy.get_param("~sign_viewpoint_radius", 0.5)),
+                                  int(rospy.get_param("~sign_max_reads", 3)))
         if not (math.isfinite(config.sign_dwell) and config.sign_dwell >= 0.0
-                and math.isfinite(config.sign_radius) and config.sign_radius > 0.0):
-            raise ValueError("~sign_dwell_sec must be >= 0 s and ~sign_viewpoint_radius > 0 m")
+                and math.isfinite(config.sign_radius) and config.sign_radius > 0.0 and config.sign_max_reads >= 1):
+            raise ValueError("~sign_dwell_sec must be >= 0 s, ~sign_viewpoint_radius > 0 m and ~sign_max_reads >= 1")
         phrases = PhraseBook(rospy.get_param("~language", "de"), rospy.get_param("~phrases"))
         store_timeout = float(rospy.get_param("~person_store_timeout_sec", 5.0))
 
