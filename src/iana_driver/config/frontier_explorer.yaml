@@ -24,8 +24,23 @@ selection:
 complete_confirmations: 5       # updates (1 s each) without a frontier before COMPLETE: spans two 2 s SLAM map updates
 max_goal_failures: 2             # failures of one goal area (blacklist_radius) before it is given up for the run
 max_goal_cost: 99                # move_base global costmap value (0..100): 99 inscribed, 100 lethal; no goal there
-goal_search: 0.2                 # m a goal may move away from its frontier to leave move_base's inscribed zone
+goal_search: 0.8                 # m a goal may move away from its frontier to leave move_base's inscribed zone
+                                 # or the clearance zones below (a narrow gap's frontier gets a goal beside it)
+goal_unknown_clearance: 0.3      # m from a goal to the nearest unknown cell: the 0.18 m body stays on known cells
+                                 # (behind glass the unknown begins at the window, which no map holds); 0.6 m (with
+                                 # gain_weight 1.5) lost a doorway in houseexpo_4fe5 (77 % instead of 97 %)
+goal_clearance: 0.35             # m from a goal to the nearest occupied cell: no goals in gaps the robot barely fits
+                                 # (0.6 m desk-to-window strip: minutes of oscillating and bumping there)
 stuck_timeout: 30.0              # s within stuck_radius while driving to goals -> random escape drive (thesis 3.8.4)
 stuck_radius: 0.3                # m: less than one robot diameter of movement counts as standing still
 max_escapes: 20                  # escape drives in a row without reaching a goal before STUCK (~15 min of trying:
                                  # in the benchmarks move_base got the robot out of doorways after up to 230 s)
+seen_range: 3.0                  # m: a frontier cell seen_views past poses looked at over free cells this close,
+                                 # and still unknown, gave no lidar return (glass, drop): no frontier (A1: 6 m)
+seen_views: 6                    # poses (0.25 m apart): SLAM needs ~4 beams through a cell to call it free and
+                                 # adds a scan per 0.2 m of travel, so one standing pose proves nothing
+seen_delay: 4.0                  # s a pose (or a reached goal, before it counts as visited) must be old: two 2 s SLAM
+                                 # map updates
+trail_spacing: 0.25              # m between remembered poses (about SLAM's 0.2 m keyframe distance)
+goal_reached_radius: 0.4         # m: this close to a frontier goal counts as reached; move_base's 5 cm / 0.15 rad
+                                 # goal tolerance cost several seconds of creeping and turning per goal

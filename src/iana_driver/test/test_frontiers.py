@@ -1,4 +1,5 @@
 import math
+import os
 import random
 
 import numpy as np
@@ -6,9 +7,9 @@ import pytest
 
 from iana_driver.coverage import coverage
 from iana_driver.frontier_explorer import COMPLETE, GOAL, RANDOM, STUCK, WAIT, FrontierExplorer, FrontierExplorerConfig
-from iana_driver.frontiers import blocked_by_costmap, detect_frontiers
+from iana_driver.frontiers import blocked_by_costmap, detect_frontiers, seen_through_cells
 from iana_driver.grid import Grid, standable_mask
-from iana_driver.selection import Blacklist, SelectionConfig, heading_change, select_frontier
+from iana_driver.selection import Blacklist, SelectionConfig, heading_change, is_current, select_frontier
 
 RES = 0.1
 
@@ -158,7 +159,8 @@ def test_explorer_goal_then_complete_when_closed():
 
 
 def test_failed_goal_is_blacklisted_then_random_then_stuck():
-    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, max_random_fallbacks=2, max_goal_failures=5))
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, max_random_fallbacks=2, max_goal_failures=5,
+                                                 seen_range=0.0))
     g, pose = open_room(), (1.0, 1.5, 0.0)
     assert ex.update(g, pose, 0.0).kind == GOAL
     ex.goal_failed("aborted")
@@ -175,7 +177,7 @@ def test_failed_goal_is_blacklisted_then_random_then_stuck():
 
 
 def test_no_progress_blacklists_the_goal():
-    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, progress_timeout=10.0))
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, progress_timeout=10.0, seen_range=0.0))
     g, pose = open_room(), (1.0, 1.5, 0.0)
     goal = ex.update(g, pose, 0.0).goal
     assert ex.update(g, pose, 9.0).kind == GOAL
@@ -208,8 +210,9 @@ def test_reached_goal_whose_frontier_stays_is_not_revisited():
     goal = ex.update(g, pose, 0.0).goal
     ex.goal_reached()
     ex.cfg.complete_confirmations = 1
-    dec = ex.update(g, goal + (0.0,), 1.0)     # the frontier is still there (glass)
-    assert dec.kind == COMPLETE
+    # the frontier is still there (glass): the map gets seen_delay s to show the view from the goal, then it ends
+    assert ex.update(g, goal + (0.0,), 1.0).kind == WAIT
+    assert ex.update(g, goal + (0.0,), 1.0 + ex.cfg.seen_delay).kind == COMPLETE
 
 
 def test_goal_leaves_cells_blocked_in_move_base_costmap():
@@ -260,7 +263,7 @@ def test_repeatedly_failing_goal_area_is_given_up_and_exploration_completes():
 
 def test_robot_standing_still_through_goals_gets_an_escape_drive_then_stuck():
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, progress_timeout=100.0, stuck_timeout=30.0,
-                                                 max_escapes=2))
+                                                 max_escapes=2, seen_range=0.0))
     g, pose = open_room(), (1.0, 1.5, 0.0)
     assert ex.update(g, pose, 0.0).kind == GOAL
     wiggle = (1.1, 1.55, 1.0)                      # within stuck_radius: still standing
@@ -278,7 +281,8 @@ def test_robot_standing_still_through_goals_gets_an_escape_drive_then_stuck():
 
 
 def test_reaching_a_goal_resets_the_escape_count():
-    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, progress_timeout=100.0, max_escapes=1))
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, progress_timeout=100.0, max_escapes=1,
+                                                 seen_range=0.0))
     g, pose = open_room(), (1.0, 1.5, 0.0)
     ex.update(g, pose, 0.0)
     assert ex.update(g, pose, 31.0).kind == RANDOM
@@ -287,3 +291,179 @@ def test_reaching_a_goal_resets_the_escape_count():
     ex.goal_reached()
     assert ex.escapes == 0
     assert ex.update(g, pose, 63.0).kind == RANDOM
+
+
+# (the tests above that hold the robot still for many seconds switch seen_range off: a real lidar would have
+# mapped the opening in that time, the static test grid does not)
+
+
+def glass_room():
+    """Room whose east wall is a window the lidar sees through: the cells behind it stay unknown."""
+    d = room(30, 60)
+    d[1:-1, 40:-1] = -1                 # "outside" behind the glass at column 40: never mapped
+    return grid(d)
+
+
+VIEWS = [(2.6, 1.3), (2.6, 1.5), (2.6, 1.7), (2.8, 1.3), (2.8, 1.5), (2.8, 1.7)]   # six poses near the glass
+
+
+def test_unknown_cells_seen_over_free_cells_from_enough_views_are_seen_through():
+    g = glass_room()
+    cells = [(15, 40), (5, 40)]
+    assert seen_through_cells(g, cells, VIEWS, 50, 3.0, views=6).all()
+    assert not seen_through_cells(g, cells, VIEWS[:5], 50, 3.0, views=6).any()     # too few views
+    assert not seen_through_cells(g, cells, VIEWS, 50, 1.0, views=6).any()          # beyond seen_range
+    assert not seen_through_cells(g, cells, [], 50, 3.0).any()
+    d = g.data.copy()
+    d[1:-1, 35] = 100                   # a wall between viewpoints and cells: no line of sight
+    assert not seen_through_cells(Grid(d, RES), cells, VIEWS, 50, 3.0, views=6).any()
+    d = g.data.copy()
+    d[1:-1, 33:35] = -1                 # unknown strip on the way: the lidar may not have looked there
+    assert not seen_through_cells(Grid(d, RES), cells, VIEWS, 50, 3.0, views=6).any()
+    d = g.data.copy()
+    d[4:7, 39] = -1                     # a ragged end of the free area right before the cell does not matter
+    d[14:17, 39] = -1
+    assert seen_through_cells(Grid(d, RES), cells, VIEWS, 50, 3.0, views=6).all()
+
+
+def test_frontier_behind_glass_is_dropped_once_enough_past_poses_looked_at_it():
+    g = glass_room()
+    fr, _ = detect_frontiers(g, (1.0, 1.5), robot_radius=0.2)
+    assert len(fr) == 1                                      # the window is a frontier at first
+    far = [(x - 2.0, y) for x, y in VIEWS]
+    fr, _ = detect_frontiers(g, (1.0, 1.5), robot_radius=0.2, viewpoints=far, seen_range=2.0)
+    assert len(fr) == 1                                      # too far from where the robot looked
+    fr, _ = detect_frontiers(g, (1.0, 1.5), robot_radius=0.2, viewpoints=VIEWS, seen_range=2.0)
+    assert fr == []
+
+
+def test_explorer_counts_only_poses_older_than_seen_delay_and_a_standing_robot_proves_nothing():
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
+                                                 complete_confirmations=1))
+    g = glass_room()
+    for t in range(10):                # standing: one trail pose, the frontier stays
+        assert ex.update(g, (2.7, 1.5, 0.0), float(t)).kind == GOAL
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
+                                                 complete_confirmations=1, goal_reached_radius=0.0,
+                                                 trail_spacing=0.1))
+    for t, (x, y) in enumerate(VIEWS):  # driving about in front of the window
+        assert ex.update(g, (x, y, 0.0), float(t)).kind == GOAL
+    assert ex.update(g, (2.7, 1.5, 0.0), 7.0).kind == GOAL          # the last poses are younger than 4 s
+    assert ex.update(g, (2.7, 1.5, 0.0), 10.0).kind == COMPLETE     # still unknown: glass, not a frontier
+
+
+def test_goal_within_reached_radius_counts_as_reached():
+    d = room(30, 80)
+    d[10:20, -1] = -1
+    d[-1, 5:15] = -1
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_reached_radius=0.4))
+    g = grid(d)
+    first = ex.update(g, (1.0, 1.5, 0.0), 0.0).goal
+    near = (first[0] - 0.3, first[1], 0.0)
+    dec = ex.update(g, near, 1.0)
+    assert ex.goals_reached == 1 and [xy for t, xy in ex.pending_visits] == [first]
+    assert dec.kind == GOAL and math.hypot(dec.goal[0] - first[0], dec.goal[1] - first[1]) > 1.0
+    ex.update(g, near, 1.0 + ex.cfg.seen_delay)
+    assert ex.visited.contains(first) and ex.pending_visits == []
+
+
+def test_hysteresis_follows_a_frontier_whose_goal_moves():
+    cfg = SelectionConfig(heading_weight=0.0, gain_weight=0.0, hysteresis_bonus=1.0, same_goal_radius=0.5)
+    a, b = F((5.0, 0.0), 5.0), F((0.0, 4.5), 4.5)
+    a.centroid, b.centroid = (5.8, 0.0), (0.0, 5.2)
+    # a's goal moved 0.8 m since it was chosen (its frontier shrank), its centroid 0.6 m: still the current one
+    assert is_current(cfg, a, (5.0, 0.8), (5.8, 0.6))
+    assert select_frontier(cfg, [a, b], (0, 0, 0), (5.0, 0.8), current_centroid=(5.8, 0.6)) is a
+    assert select_frontier(cfg, [a, b], (0, 0, 0), (5.0, 0.8)) is b          # by the goal alone it would flip
+    assert not is_current(cfg, a, None)
+
+
+def test_costmap_unknown_cells_are_no_goal():
+    g = open_room()
+    costmap = Grid(np.zeros((30, 40), np.int16), RES)
+    costmap.data[:, 30:] = -1
+    blocked = blocked_by_costmap(g, costmap, 99)
+    assert blocked[:, 30:].all() and not blocked[:, :30].any()
+
+
+def test_goal_keeps_the_body_off_unknown_cells():
+    g = glass_room()                   # unknown from x = 4.0 m (column 40)
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_unknown_clearance=0.2,
+                                                 goal_search=0.5))
+    goal = ex.update(g, (1.0, 1.5, 0.0), 0.0).goal
+    assert goal[0] <= 4.0 - 0.2
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_unknown_clearance=0.0))
+    assert ex.update(g, (1.0, 1.5, 0.0), 0.0).goal[0] == pytest.approx(3.95)
+    # specks of unknown between lidar beams inside the known area do not push goals away
+    d = g.data.copy()
+    d[2:28:3, 5:38:3] = -1
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_unknown_clearance=0.2,
+                                                 goal_search=0.5, min_frontier_size=0.3))
+    dec = ex.update(Grid(d, RES), (1.0, 1.5, 0.0), 0.0)
+    assert dec.kind == GOAL and 3.5 <= dec.goal[0] <= 3.8
+
+
+def test_goal_of_a_frontier_in_a_narrow_gap_lies_outside_the_gap():
+    d = room()
+    d[13:18, -1] = -1                  # 0.5 m gap in the east wall: the robot (0.2 m) fits, barely
+    occupied = np.argwhere(d == 100)
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_clearance=0.35,
+                                                 goal_unknown_clearance=0.0, goal_search=0.8))
+    dec = ex.update(grid(d), (1.0, 1.5, 0.0), 0.0)
+    assert dec.kind == GOAL
+    r, c = grid(d).to_cell(*dec.goal)
+    assert np.hypot(occupied[:, 0] - r, occupied[:, 1] - c).min() * RES >= 0.35 - 1e-9
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_clearance=0.0,
+                                                 goal_unknown_clearance=0.0))
+    assert ex.update(grid(d), (1.0, 1.5, 0.0), 0.0).goal[0] == pytest.approx(3.85)   # in the gap's mouth
+
+
+def test_a_goal_chosen_within_reach_is_left_to_move_base():
+    # standing start: SLAM's map is a small disc, the first goal lies next to the robot
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_reached_radius=0.4))
+    g = open_room()
+    pose = (3.3, 1.5, 0.0)
+    goal = ex.update(g, pose, 0.0).goal
+    assert math.hypot(goal[0] - pose[0], goal[1] - pose[1]) < 0.8
+    assert ex.update(g, pose, 1.0).goal == goal and ex.goals_reached == 0
+
+
+def test_small_first_map_without_clear_goal_cells_still_gets_goals():
+    # the first map of a standing robot: a 1.2 m known square in unknown space; no cell is 0.6 m from the unknown
+    d = np.full((40, 40), -1, dtype=np.int16)
+    d[14:26, 14:26] = 0
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, goal_unknown_clearance=0.6,
+                                                 goal_search=1.0, complete_confirmations=1))
+    dec = ex.update(grid(d), (2.0, 2.0, 0.0), 0.0)
+    assert dec.kind == GOAL                    # not COMPLETE: the looser goal rule places one
+
+
+
+def no_return_wedge_map():
+    """IANA SLAM's map of the plain test_room 12 s into a run of e74774f, robot at pose: known within the lidar's
+    6 m except a 30 deg wedge from the robot to the far east wall, 7 m away. SLAM drops no-return beams, so
+    the cells along those beams stay unknown right up to the robot."""
+    d = np.load(os.path.join(os.path.dirname(__file__), "data", "test_room_no_return_wedge.npz"))
+    return Grid(d["data"].astype(np.int16), float(d["resolution"]), *map(float, d["origin"])), tuple(d["pose"])
+
+
+def test_goal_of_a_no_return_wedge_lies_beside_its_middle_not_at_its_tip():
+    g, (x, y) = no_return_wedge_map()
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.25, complete_confirmations=1))
+    dec = ex.update(g, (x, y, 0.0), 20.0)
+    assert dec.kind == GOAL and len(dec.frontiers) == 1
+    # e74774f put it at the tip, 0.4 m away: reached at once, nothing new seen, the only frontier "visited"
+    assert math.hypot(dec.goal[0] - x, dec.goal[1] - y) > 1.5
+    r, c = g.to_cell(*dec.goal)
+    assert g.data[r, c] == 0 and ex.frontiers[0].path_distance > 1.5
+
+
+def test_a_reached_goal_counts_as_visited_only_once_the_map_can_show_the_view_from_it():
+    g, (x, y) = no_return_wedge_map()
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.25, complete_confirmations=1))
+    ex.update(g, (x, y, 0.0), 20.0)
+    ex.goal_reached()                           # move_base: reached; SLAM's next map is up to 2 s away
+    for t in (21.0, 22.0, 23.0):
+        assert ex.update(g, (x, y, 0.0), t).kind == WAIT
+    # the map never changed: the frontier stays like one behind glass and is given up
+    assert ex.update(g, (x, y, 0.0), 20.0 + ex.cfg.seen_delay).kind == COMPLETE

@@ -12,10 +12,13 @@ progress_timeout s blacklists it as well (explore_lite's rule).
 """
 import math
 import random
+
+import numpy as np
 from dataclasses import dataclass, field
 
-from iana_driver.frontiers import blocked_by_costmap, detect_frontiers
-from iana_driver.selection import Blacklist, SelectionConfig, select_frontier
+from iana_driver.frontiers import grow, blocked_by_costmap, detect_frontiers
+from iana_driver.grid import dilate
+from iana_driver.selection import Blacklist, SelectionConfig, is_current, select_frontier
 
 GOAL, RANDOM, COMPLETE, STUCK, WAIT = "goal", "random", "complete", "stuck", "wait"
 
@@ -34,17 +37,25 @@ class FrontierExplorerConfig:
     complete_confirmations: int = 3   # consecutive updates without a frontier before COMPLETE (WAIT before)
     max_goal_failures: int = 2        # a goal area that failed this often is given up for the whole run
     max_goal_cost: int = 99           # move_base costmap value (0..100) from which a cell is no goal (99 inscribed)
-    goal_search: float = 0.2          # m: how far from its frontier a goal may move to leave a blocked cell
+    goal_search: float = 0.8          # m: how far from its frontier a goal may move to leave a blocked cell
+    goal_unknown_clearance: float = 0.3  # m from the nearest unknown cell to a goal: the body stays on known cells
+    goal_clearance: float = 0.35      # m from the nearest occupied cell to a goal (robot_radius only for the BFS)
     stuck_timeout: float = 30.0       # s the robot may stay within stuck_radius while driving to goals
     stuck_radius: float = 0.3         # m
     max_escapes: int = 20             # random escape drives in a row without reaching a goal before STUCK
+    seen_range: float = 3.0           # m: unknown cells seen_views past poses saw over free cells this close
+    seen_views: int = 6               # are no frontier (glass, drops)
+    seen_delay: float = 4.0           # s a pose or reached goal must be old before it counts (SLAM map every 2 s)
+    trail_spacing: float = 0.25       # m between the remembered poses
+    goal_reached_radius: float = 0.4  # m: this close to a frontier goal counts as reached (no fine positioning)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
 
     def validate(self):
         self.selection.validate()
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
                   "progress_distance", "blacklist_radius", "random_duration", "goal_search", "stuck_timeout",
-                  "stuck_radius"):
+                  "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
+                  "goal_unknown_clearance", "goal_clearance"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -54,6 +65,8 @@ class FrontierExplorerConfig:
             raise ValueError("max_random_fallbacks must be >= 0")
         if self.max_goal_failures < 1:
             raise ValueError("max_goal_failures must be >= 1")
+        if self.seen_views < 1:
+            raise ValueError("seen_views must be >= 1")
         if self.max_escapes < 0:
             raise ValueError("max_escapes must be >= 0")
         if not 0 < self.max_goal_cost <= 101:
@@ -83,9 +96,13 @@ class FrontierExplorer:
         self.rng = rng or random.Random()
         self.blacklist = Blacklist(config.blacklist_radius)   # failed goals, forgotten after a random drive
         self.visited = Blacklist(config.blacklist_radius)     # reached goals whose frontier stayed (glass)
+        self.pending_visits = []        # (t, (x, y)) reached goals, visited once seen_delay s old
+        self._now = 0.0                 # s, time of the last update (goal_reached has no clock)
         self.failures = Blacklist(config.blacklist_radius)    # every failed goal of the run, never forgotten
         self.given_up = Blacklist(config.blacklist_radius)    # areas failed max_goal_failures times
         self.goal = None
+        self.goal_centroid = None       # (x, y) m of the current goal's frontier
+        self._goal_start_distance = 0.0  # m from the robot to the goal when it was chosen
         self._best_distance = None      # m, closest the robot came to the current goal
         self._progress_time = None
         self.fallbacks = 0              # consecutive random fallbacks while frontiers remain
@@ -95,6 +112,8 @@ class FrontierExplorer:
         self._empty_updates = 0
         self._stay = None               # (t, x, y) where the robot's current stay within stuck_radius began
         self.escapes = 0                # consecutive escape drives (stuck watchdog)
+        self.trail = []                 # (t, x, y) poses every trail_spacing m: viewpoints for seen_through_cells
+        self.goals_reached = 0
 
     def _stuck(self, pose, now):
         """True once the robot has stayed within stuck_radius for stuck_timeout s (then the stay restarts)."""
@@ -121,8 +140,12 @@ class FrontierExplorer:
     def goal_reached(self):
         # Yamauchi's rule: a reached frontier that is still a frontier (behind glass, out of range) is not
         # visited again, or the explorer would shuttle to it for ever (thesis 3.8.3.3).
+        # The visit counts only once the map can hold what the lidar saw from the goal (seen_delay: two SLAM map
+        # updates): move_base reports a goal chosen next to the robot reached within a second, before SLAM
+        # published the view from there, and the frontier was dropped as if it stayed behind glass.
         if self.goal is not None:
-            self.visited.add(self.goal)
+            self.pending_visits.append((self._now, self.goal))
+            self.goals_reached += 1
         self.goal = None
         self.fallbacks = 0
         self.escapes = 0
@@ -138,13 +161,48 @@ class FrontierExplorer:
             return True
         return now - self._progress_time < self.cfg.progress_timeout
 
+    def _promote_visits(self, now):
+        """Reached goals seen_delay s old become visited; the younger ones, as a Blacklist."""
+        pending = Blacklist(self.cfg.blacklist_radius)
+        keep = []
+        for t, xy in self.pending_visits:
+            if now - t >= self.cfg.seen_delay:
+                self.visited.add(xy)
+            else:
+                keep.append((t, xy))
+                pending.add(xy)
+        self.pending_visits = keep
+        return pending
+
     def update(self, grid, pose, now, costmap=None):
         """pose = (x, y, yaw) in the grid's frame (m, rad); now in s; costmap: move_base's global costmap as a
         Grid (0..100) or None, used to keep goals out of its inscribed zone."""
+        self._now = now
+        if not self.trail or math.hypot(pose[0] - self.trail[-1][1], pose[1] - self.trail[-1][2]) \
+                >= self.cfg.trail_spacing:
+            self.trail.append((now, pose[0], pose[1]))
+        viewpoints = [(x, y) for t, x, y in self.trail if t <= now - self.cfg.seen_delay]
         blocked = blocked_by_costmap(grid, costmap, self.cfg.max_goal_cost) if costmap is not None else None
+        fallback = blocked if blocked is not None else np.zeros(grid.data.shape, dtype=bool)
+        if self.cfg.goal_unknown_clearance > 0:
+            # A goal on the last free cell before the unknown put the robot's body into it; behind glass that is
+            # the window itself, which neither the map nor the costmap holds (seen: the robot pushed against
+            # the imvs_office window front behind a desk for 200 s).
+            # Only unknown cells inside unknown areas count: the specks between diverging lidar beams a few
+            # metres out would block every goal there (seen: "complete" after 10 s at the imvs_office start).
+            unknown = grid.unknown_mask()
+            solid = unknown & ~grow(~unknown, diagonal=True)
+            near_unknown = dilate(solid, self.cfg.goal_unknown_clearance / grid.resolution + 1.0)
+            blocked = near_unknown if blocked is None else blocked | near_unknown
+        if self.cfg.goal_clearance > self.cfg.robot_radius:
+            # Goals in gaps the robot barely fits (the 0.6 m strip between a desk and the window) made move_base
+            # oscillate there and bump for minutes; a goal beside the gap sees into it as well.
+            near_wall = dilate(grid.occupied_mask(self.cfg.occupied_threshold), self.cfg.goal_clearance / grid.resolution)
+            blocked = near_wall if blocked is None else blocked | near_wall
         frontiers, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold,
                                             self.cfg.robot_radius, self.cfg.min_frontier_size,
-                                            self.cfg.snap_radius, blocked, self.cfg.goal_search)
+                                            self.cfg.snap_radius, blocked, self.cfg.goal_search,
+                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback)
         frontiers = [f for f in frontiers if not self.given_up.contains(f.goal)]
         self.frontiers = frontiers
         if reach.start is None:
@@ -161,13 +219,27 @@ class FrontierExplorer:
             self.escapes += 1
             return Decision(RANDOM, reason="the robot stayed within %.1f m for %.0f s" % (
                 self.cfg.stuck_radius, self.cfg.stuck_timeout), frontiers=frontiers)
+        if self.goal is not None and self._goal_start_distance > 2.0 * self.cfg.goal_reached_radius and \
+                math.hypot(pose[0] - self.goal[0], pose[1] - self.goal[1]) < self.cfg.goal_reached_radius:
+            # move_base would still position the robot to 5 cm and turn it; from here the lidar sees the same.
+            # Not for a goal that was this close when chosen: from a standing start SLAM's map is a 1 m disc
+            # until the robot moves or turns (it adds scans per 0.2 m / 5 deg), and "reaching" such goals at
+            # once marked every frontier visited ("complete" after 5 s in the test room).
+            self.goal_reached()
         if self.goal is not None and not self._check_progress(pose, now):
             self.goal_failed("no progress")
-        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal, _Union(self.blacklist, self.visited),
-                                 self.rng)
+        pending = self._promote_visits(now)
+        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal,
+                                 _Union(self.blacklist, self.visited, pending), self.rng, self.goal_centroid)
         if chosen is None:
             self.goal = None
-            if not [f for f in frontiers if not self.visited.contains(f.goal)]:
+            left = [f for f in frontiers if not self.visited.contains(f.goal)]
+            if [f for f in left if pending.contains(f.goal)]:
+                # A just reached goal's frontier: the next map decides whether it is gone or stays (glass).
+                self._empty_updates = 0
+                return Decision(WAIT, reason="waiting for the map to show the view from the reached goal",
+                                frontiers=frontiers)
+            if not left:
                 # One empty search can be a map in mid-update (seen: "complete" at 65 % after 10 s).
                 self._empty_updates += 1
                 if self._empty_updates < self.cfg.complete_confirmations:
@@ -185,8 +257,13 @@ class FrontierExplorer:
         self._empty_updates = 0
         if self.goal is None or math.hypot(chosen.goal[0] - self.goal[0], chosen.goal[1] - self.goal[1]) \
                 >= self.cfg.selection.same_goal_radius:
+            if not is_current(self.cfg.selection, chosen, self.goal, self.goal_centroid):
+                self.goals_sent += 1
+                self._best_distance, self._progress_time = None, now
+                self._goal_start_distance = math.hypot(pose[0] - chosen.goal[0], pose[1] - chosen.goal[1])
+            else:
+                self._best_distance = None      # the same frontier moved its goal: measure progress to the new one
             self.goal = chosen.goal
-            self._best_distance, self._progress_time = None, now
             self._check_progress(pose, now)
-            self.goals_sent += 1
+        self.goal_centroid = chosen.centroid
         return Decision(GOAL, goal=self.goal, frontiers=frontiers)

@@ -165,9 +165,9 @@ class FrontierExplorerNode:
         self._cancel_move_base()
         r = msg.ExploreResult(error_code=code, error_message=text, distance_traveled=self.distance,
                               explored_area=self._explored_area())
-        rospy.loginfo("frontier_explorer: %s (goals sent %d, failed %d, %.1f m)", text,
-                      explorer.goals_sent if explorer else 0, explorer.goals_failed if explorer else 0,
-                      self.distance)
+        rospy.loginfo("frontier_explorer: %s (goals sent %d, reached %d, failed %d, %.1f m)", text,
+                      explorer.goals_sent if explorer else 0, explorer.goals_reached if explorer else 0,
+                      explorer.goals_failed if explorer else 0, self.distance)
         (self.server.set_succeeded if succeeded else self.server.set_aborted)(r, text)
 
     # --- the action --------------------------------------------------------------------------------------------

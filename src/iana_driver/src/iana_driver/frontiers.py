@@ -64,26 +64,38 @@ def reachable_frontier_cells(grid, robot_cell, occupied_threshold, robot_radius,
     if start is None:
         return result
     result.start = start
-    unknown = grid.unknown_mask()
-    dist = result.distance
-    seen_frontier = np.zeros(grid.data.shape, dtype=bool)
     h, w = standable.shape
-    dist[start] = 0
-    queue = deque([start])
-    while queue:
-        r, c = queue.popleft()
-        d = dist[r, c] + 1
-        for dr, dc in _N4:
-            nr, nc = r + dr, c + dc
-            if not (0 <= nr < h and 0 <= nc < w):
-                continue
-            if standable[nr, nc]:
-                if dist[nr, nc] < 0:
-                    dist[nr, nc] = d
-                    queue.append((nr, nc))
-            elif unknown[nr, nc] and not seen_frontier[nr, nc]:
-                seen_frontier[nr, nc] = True
-                result.frontier_cells.append((nr, nc))
+    # Level by level over flat indices of a grid padded by one cell (no bounds checks), on a bytearray:
+    # indexing numpy per cell cost 0.85 s CPU per search on the 800 x 544 freiburg79 map.
+    W = w + 2
+    padded = np.zeros((h + 2, w + 2), dtype=np.uint8)
+    padded[1:-1, 1:-1] = standable
+    todo = bytearray(padded.tobytes())
+    dist = np.full((h + 2) * W, -1, dtype=np.int32)
+    s = (start[0] + 1) * W + start[1] + 1
+    todo[s] = 0
+    level, current = 0, [s]
+    offsets = (1, -1, W, -W)
+    while current:
+        dist[current] = level
+        nxt = []
+        append = nxt.append
+        for i in current:
+            for o in offsets:
+                j = i + o
+                if todo[j]:
+                    todo[j] = 0
+                    append(j)
+        current = nxt
+        level += 1
+    result.distance = dist.reshape(h + 2, W)[1:-1, 1:-1].copy()
+    reached = result.distance >= 0
+    near = np.zeros_like(reached)
+    near[1:, :] |= reached[:-1, :]
+    near[:-1, :] |= reached[1:, :]
+    near[:, 1:] |= reached[:, :-1]
+    near[:, :-1] |= reached[:, 1:]
+    result.frontier_cells = [tuple(rc) for rc in np.argwhere(near & grid.unknown_mask()).tolist()]
     return result
 
 
@@ -92,7 +104,8 @@ def blocked_by_costmap(grid, costmap, max_cost):
 
     move_base refuses goals in its inscribed zone ("goal too close to an obstacle") without aborting; the
     explorer's own map does not hold the obstacles only the lidar's costmap layer sees, so goals are checked
-    against move_base's costmap too. Cells outside the costmap or unknown in it are not blocked.
+    against move_base's costmap too. Cells unknown in the costmap are blocked (move_base rejects them: seen
+    in imvs_office when its copy of the map lagged SLAM's); cells outside the costmap are not.
     """
     out = np.zeros(grid.data.shape, dtype=bool)
     if costmap is None:
@@ -103,39 +116,66 @@ def blocked_by_costmap(grid, costmap, max_cost):
     cc = np.floor((xs - costmap.origin_x) / costmap.resolution).astype(int)
     cr = np.floor((ys - costmap.origin_y) / costmap.resolution).astype(int)
     inside = (cr >= 0) & (cr < costmap.height) & (cc >= 0) & (cc < costmap.width)
-    out[inside] = costmap.data[cr[inside], cc[inside]] >= max_cost
+    cost = costmap.data[cr[inside], cc[inside]]
+    # unknown in the costmap (its map copy lags SLAM's): move_base rejects such a goal ("in unknown space")
+    out[inside] = (cost >= max_cost) | (cost < 0)
+    return out
+
+
+def grow(mask, diagonal):
+    """mask dilated by one cell: 4-neighbours, or all 8 with diagonal."""
+    out = mask.copy()
+    out[1:, :] |= mask[:-1, :]
+    out[:-1, :] |= mask[1:, :]
+    out[:, 1:] |= mask[:, :-1]
+    out[:, :-1] |= mask[:, 1:]
+    if diagonal:
+        out[1:, 1:] |= mask[:-1, :-1]
+        out[1:, :-1] |= mask[:-1, 1:]
+        out[:-1, 1:] |= mask[1:, :-1]
+        out[:-1, :-1] |= mask[1:, 1:]
     return out
 
 
 def _goal_cell(members, reach, centroid_rc, goal_blocked, search_cells):
     """The reached, not blocked cell closest to the cluster's centroid among the cells bordering the cluster
     (so the robot looks into the middle of the unknown area from a place it is known to fit); if all of
-    those are blocked, among reached cells up to search_cells from the cluster. None if there is none."""
+    those are blocked, among reached cells up to search_cells from the cluster (square rings, nearest ring
+    first). None if there is none. Works on the cluster's bounding box (numpy, not per cell)."""
     h, w = reach.distance.shape
-    cr, cc = centroid_rc
-    for ring in range(1, search_cells + 1):
-        best, best_d2 = None, None
-        for r, c in members:
-            for dr in range(-ring, ring + 1):
-                for dc in range(-ring, ring + 1):
-                    if ring == 1 and abs(dr) + abs(dc) != 1:
-                        continue           # first the 4-neighbours, as the thesis' BFS sees them
-                    nr, nc = r + dr, c + dc
-                    if 0 <= nr < h and 0 <= nc < w and reach.distance[nr, nc] >= 0 and \
-                            (goal_blocked is None or not goal_blocked[nr, nc]):
-                        d2 = (nr - cr) ** 2 + (nc - cc) ** 2
-                        if best_d2 is None or d2 < best_d2:
-                            best, best_d2 = (nr, nc), d2
-        if best is not None:
-            return best
-        if goal_blocked is None:
-            return None
+    m = np.asarray(members)
+    r0, c0 = max(0, m[:, 0].min() - search_cells), max(0, m[:, 1].min() - search_cells)
+    r1, c1 = min(h, m[:, 0].max() + search_cells + 1), min(w, m[:, 1].max() + search_cells + 1)
+    cluster = np.zeros((r1 - r0, c1 - c0), dtype=bool)
+    cluster[m[:, 0] - r0, m[:, 1] - c0] = True
+    ok = reach.distance[r0:r1, c0:c1] >= 0
+    if goal_blocked is not None:
+        ok &= ~goal_blocked[r0:r1, c0:c1]
+    rows, cols = np.indices(cluster.shape)
+    # ties (centroid between two cells) go to the cell nearer to the robot along the BFS
+    d2 = (rows + r0 - centroid_rc[0]) ** 2 + (cols + c0 - centroid_rc[1]) ** 2 + 1e-3 * reach.distance[r0:r1, c0:c1]
+    # first the 4-neighbours, as the thesis' BFS sees them
+    candidates = grow(cluster, diagonal=False) & ok
+    if not candidates.any() and goal_blocked is not None:
+        # Then every cell up to search_cells away, not only the nearest ring that has one: a frontier along
+        # both sides of a wedge the lidar got no return from (walls beyond its 6 m) has free cells next to the
+        # wedge's narrow tip at the robot, and the goal there showed nothing new (seen: the plain test room
+        # "complete" after 10 s and 0.3 m); the cell nearest the centroid lies beside the wedge's middle.
+        square = cluster
+        for _ in range(search_cells):
+            square = grow(square, diagonal=True)
+        candidates = square & ok
+    if candidates.any():
+        i = int(np.argmin(np.where(candidates, d2, np.inf)))
+        return (int(i // cluster.shape[1]) + r0, int(i % cluster.shape[1]) + c0)
     return None
 
 
-def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2):
+def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2, fallback_blocked=None):
     """8-connected clusters of frontier cells of at least min_size (m); one goal per cluster, not on a
-    goal_blocked cell (searched up to goal_search m from the cluster); clusters without a goal are dropped."""
+    goal_blocked cell (searched up to goal_search m from the cluster), else not on a fallback_blocked cell
+    (the looser rule: a small first map has no cell far enough from the unknown, and the explorer declared
+    "complete" after 12 s); clusters without a goal are dropped."""
     cells = set(reach.frontier_cells)
     frontiers = []
     res = grid.resolution
@@ -156,8 +196,10 @@ def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2)
         rows = np.array([m[0] for m in members], dtype=float)
         cols = np.array([m[1] for m in members], dtype=float)
         cr, cc = rows.mean(), cols.mean()
-        best = _goal_cell(members, reach, (cr, cc), goal_blocked,
-                          max(1, int(math.ceil(goal_search / res))))
+        search = max(1, int(math.ceil(goal_search / res)))
+        best = _goal_cell(members, reach, (cr, cc), goal_blocked, search)
+        if best is None and fallback_blocked is not None:
+            best = _goal_cell(members, reach, (cr, cc), fallback_blocked, search)
         if best is None:
             continue
         frontiers.append(Frontier(
@@ -168,9 +210,72 @@ def cluster_frontiers(grid, reach, min_size, goal_blocked=None, goal_search=0.2)
     return frontiers
 
 
+def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, views=6):
+    """Boolean array over cells (row, col): True where the cell is still unknown although at least `views`
+    viewpoints (x, y) within seen_range m had a line of sight to it over known-free cells.
+
+    The lidar looked at such a cell and got no return: glass (the lidar sees through the imvs_office window
+    front), a surface it cannot see, or a drop. SLAM leaves no-return beams out of the map, so these cells
+    stay frontier for ever, and the explorer drove along the glass and into it (seen: 77 s stuck and 2
+    contacts behind a desk at the window). One view is not enough: SLAM marks a cell free only after about
+    four beams passed it and adds a scan only every 0.2 m of travel, so from a standing robot cells 3 m away
+    stay unknown (seen: "complete" 5 s into the test room). Each cell is tested against its views + 2
+    nearest viewpoints.
+    """
+    out = np.zeros(len(cells), dtype=bool)
+    if not len(cells) or len(viewpoints) < views:
+        return out
+    res = grid.resolution
+    rc = np.asarray(cells, dtype=float)
+    vp = np.asarray(viewpoints, dtype=float)
+    cxy = np.stack([grid.origin_x + (rc[:, 1] + 0.5) * res, grid.origin_y + (rc[:, 0] + 0.5) * res], axis=1)
+    free = grid.free_mask(occupied_threshold)
+    unknown = grid.unknown_mask()
+    h, w = free.shape
+    samples = max(2, int(math.ceil(seen_range / (0.5 * res))))
+    edge = 2.0 * res       # m before the cell where unknown samples are allowed: SLAM's free area ends raggedly
+    t = (np.arange(samples) + 0.5) / samples
+    for start in range(0, len(cells), 512):           # bounds the (cells x viewpoints) distance matrix
+        c = cxy[start:start + 512]
+        d = np.hypot(c[:, None, 0] - vp[None, :, 0], c[:, None, 1] - vp[None, :, 1])
+        k = min(views + 2, vp.shape[0])
+        clear_views = np.zeros(len(c), dtype=int)
+        nearest = np.argpartition(d, k - 1, axis=1)[:, :k] if vp.shape[0] > k else \
+            np.tile(np.arange(vp.shape[0]), (len(c), 1))
+        for j in range(nearest.shape[1]):
+            idx = nearest[:, j]
+            dist = d[np.arange(len(c)), idx]
+            p = vp[idx]
+            # points along viewpoint -> cell centre; those inside the target cell itself do not count
+            xs = p[:, None, 0] + (c[:, None, 0] - p[:, None, 0]) * t[None, :]
+            ys = p[:, None, 1] + (c[:, None, 1] - p[:, None, 1]) * t[None, :]
+            cc = np.floor((xs - grid.origin_x) / res).astype(int)
+            rr = np.floor((ys - grid.origin_y) / res).astype(int)
+            target = (rr == rc[start:start + 512, None, 0].astype(int)) & \
+                     (cc == rc[start:start + 512, None, 1].astype(int))
+            inside = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
+            ok = np.zeros(rr.shape, dtype=bool)
+            ok[inside] = free[rr[inside], cc[inside]]
+            near_end = (1.0 - t[None, :]) * dist[:, None] <= edge
+            ragged = np.zeros(rr.shape, dtype=bool)
+            ragged[inside] = unknown[rr[inside], cc[inside]]
+            ok |= near_end & ragged
+            clear = np.all(ok | target, axis=1)
+            clear_views += clear & (dist <= seen_range) & (dist > res)
+        out[start:start + 512] = clear_views >= views
+    return out
+
+
 def detect_frontiers(grid, robot_xy, occupied_threshold=50, robot_radius=0.22, min_size=0.3,
-                     snap_radius=0.3, goal_blocked=None, goal_search=0.2):
-    """Clusters reachable from robot_xy (m); (frontiers, Reachability). goal_blocked: see cluster_frontiers."""
+                     snap_radius=0.3, goal_blocked=None, goal_search=0.2, viewpoints=None, seen_range=0.0,
+                     seen_views=6, fallback_blocked=None):
+    """Clusters reachable from robot_xy (m); (frontiers, Reachability). goal_blocked: see cluster_frontiers.
+    viewpoints: past robot positions (x, y) the map already holds the scans of; frontier cells one of them
+    looked at over free cells within seen_range m are dropped (see seen_through_cells)."""
     cell = grid.to_cell(*robot_xy) if robot_xy is not None else None
     reach = reachable_frontier_cells(grid, cell, occupied_threshold, robot_radius, snap_radius)
-    return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search), reach
+    if viewpoints is not None and len(viewpoints) and seen_range > 0 and reach.frontier_cells:
+        seen = seen_through_cells(grid, reach.frontier_cells, viewpoints, occupied_threshold, seen_range,
+                                  seen_views)
+        reach.frontier_cells = [c for c, s in zip(reach.frontier_cells, seen) if not s]
+    return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search, fallback_blocked), reach

@@ -67,7 +67,21 @@ class Blacklist:
         self.points.clear()
 
 
-def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=None, rng=None):
+def is_current(cfg, frontier, current_goal, current_centroid=None):
+    """The frontier is the one the robot drives to: its goal within same_goal_radius of the current goal, or
+    its centroid within 2 * same_goal_radius of the current one (a frontier shrinking as the robot looks into
+    a room moves its goal by more than a metre; without this the explorer flipped between two rooms every
+    few seconds in imvs_office)."""
+    if current_goal is None:
+        return False
+    if _dist(frontier.goal, current_goal) < cfg.same_goal_radius:
+        return True
+    centroid = getattr(frontier, "centroid", None)
+    return current_centroid is not None and centroid is not None and \
+        _dist(centroid, current_centroid) < 2.0 * cfg.same_goal_radius
+
+
+def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=None, rng=None, current_centroid=None):
     """The frontier to drive to, or None when every one is blacklisted (or there is none)."""
     candidates = [f for f in frontiers if blacklist is None or not blacklist.contains(f.goal)]
     if not candidates:
@@ -85,7 +99,7 @@ def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=Non
 
     def cost(f):
         c = frontier_cost(cfg, f, robot_pose)
-        if current_goal is not None and _dist(f.goal, current_goal) < cfg.same_goal_radius:
+        if is_current(cfg, f, current_goal, current_centroid):
             c -= cfg.hysteresis_bonus
         return c
     return min(candidates, key=cost)
