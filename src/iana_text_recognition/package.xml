@@ -27,6 +27,7 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>iana_sim</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>iana_description</test_depend>
   <test_depend>robot_state_publisher</test_depend>
 </package>

@@ -7,6 +7,9 @@
   <arg name="world" default="imvs_office"/>
   <arg name="explore_sec" default="1500"/>
   <arg name="real_time_factor" default="1.0"/>
+  <!-- A bag of what the reader saw and where the robot truly stood (small: no images), for offline analysis:
+       the frames can be rendered again from the true poses with iana_sim's renderer. '' = no bag. -->
+  <arg name="bag" default=""/>
   <arg name="store" value="$(optenv ROS_HOME /tmp)/$(anon full_exploration_signs).json"/>
   <param name="use_sim_time" value="true"/>
   <include file="$(find iana_sim)/launch/simulator.launch">
@@ -25,6 +28,8 @@
   <include file="$(find iana_text_recognition)/launch/door_sign_mapper.launch">
     <arg name="labels_path" value="$(arg store)"/>
   </include>
+  <node if="$(eval bag != '')" pkg="rosbag" type="record" name="full_exploration_bag"
+        args="-O $(arg bag) texts_in_image sim/ground_truth/pose door_signs map_labels iana/controller/tasks iana/text_recognition/sign_viewpoints iana/text_recognition/sign_viewpoint_visited"/>
   <node pkg="iana_text_recognition" type="full_exploration_driver" name="full_exploration_driver" output="screen"
         required="true">
     <param name="world" value="$(arg world)"/>

@@ -41,3 +41,7 @@ viewpoints:
   corridor_probe: 8.0          # m; free run measured along the wall on each side: the longer one is the corridor
   both_sides: false            # true: also the room side of each door
   done_radius: 0.5             # m; viewpoints this close to a visited one, or aiming this close to a read sign, are dropped
+  max_visits: 2                # visits of a viewpoint whose sign was seen but is not complete (read once: a misreading or one
+                               #   frame in the dwell time is no label); 1 = never again. Each retry costs a detour of ~10-40 s
+  retry_after_sec: 10.0        # s after a visit before it is offered again: the controller re-reads a viewpoint only after it
+                               #   has left the list, and the exploration gets on meanwhile

@@ -1,11 +1,13 @@
 #!/bin/bash
 # The imvs_office door-sign benchmark end to end (benchmark/full_exploration.launch) on its own ROS master;
 # prints the driver's figures and the CPU time of the whole launch. Usage (from a sourced workspace):
-#   nice -n 10 src/iana_text_recognition/scripts/benchmark_full_exploration.sh [port] [explore_sec] [log]
+#   nice -n 10 src/iana_text_recognition/scripts/benchmark_full_exploration.sh [port] [explore_sec] [log] [bag]
+# bag: record texts_in_image and the true pose into this file (see benchmark/full_exploration.launch)
 set -u
 port=${1:-12210}
 explore_sec=${2:-1500}
 log=${3:-/tmp/full_exploration_$port.log}
+bag=${4:-}
 export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost
 export ROS_HOME=${ROS_HOME:-/tmp}/full_exploration_$port
 mkdir -p "$ROS_HOME"
@@ -13,7 +15,7 @@ echo "load before: $(uptime)"
 start=$(date +%s)
 # bash's `time` reports the CPU of roslaunch and every node it started (they are its children).
 TIMEFORMAT='cpu: user %U s, system %S s, wall %R s'
-time roslaunch -p "$port" iana_text_recognition full_exploration.launch explore_sec:="$explore_sec" > "$log" 2>&1
+time roslaunch -p "$port" iana_text_recognition full_exploration.launch explore_sec:="$explore_sec" bag:="$bag" > "$log" 2>&1
 echo "wall $(( $(date +%s) - start )) s; load after: $(uptime)"
 sed -n '/=== imvs_office after exploration/,$p' "$log" | grep -v $'\x1b\|^process\[\|^\[' 
 grep 'benchmark:' "$log" | tail -40

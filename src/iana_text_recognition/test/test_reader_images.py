@@ -120,3 +120,40 @@ def test_tesseract_crash_is_contained(tesseract, monkeypatch):
 def test_missing_tesseract_language_is_reported():
     with pytest.raises(EngineUnavailable):
         TesseractLineEngine(language='xyz')
+
+
+@pytest.mark.parametrize('name, room, lines', [
+    ('sim_imvs_5.2B_heading8.jpg', '5.2B',
+     ['Hochschule für Technik FHNW', 'Institut für Mobile und Verteilte Systeme', 'Prof. Dr. Jürg Lüthi']),
+    ('sim_imvs_5.2D_oblique20.jpg', '5.2D',
+     ['Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Dr. Käthi Bösch']),
+])
+def test_simulator_sign_seen_off_centre_or_obliquely_reads_every_name_line(rapidocr, name, room, lines):
+    """Where the robot really stops (heading off by up to move_base's 8.6 deg, or beside the sign) the plate is
+    rolled by a few degrees: unlevelled, the name detector's axis-aligned boxes split lines into words
+    ('Dr.', 'Käthi', 'Bösch') or lose them. The region is levelled by its lines' slant before detection."""
+    image = _image(name)
+    result = _reader({'rapidocr': rapidocr}, 'rapidocr', 'rapidocr').read(image)
+    assert result.room_numbers == [room]
+    assert result.name_lines == lines
+    # Boxes come back in the input image's px, the lines below the room number, on the plate.
+    boxes = {r.text: r.box for r in result.readings}
+    def centre_y(box):
+        return (box.y_min + box.y_max) / 2.0
+    assert all(centre_y(boxes[room]) < centre_y(boxes[a]) < centre_y(boxes[b]) for a, b in zip(lines, lines[1:]))
+    assert all(0 <= b.x_min < b.x_max <= image.shape[1] and 0 <= b.y_min < b.y_max <= image.shape[0]
+               for b in boxes.values())
+
+
+def test_level_image_rotates_a_slanted_line_flat_and_boxes_map_back():
+    from iana_text_recognition.sign_reader import level_image, unlevel_box
+    from iana_text_recognition.text_detector import Box, line_blobs
+    image = np.zeros((200, 400), np.uint8)
+    cv2.line(image, (50, 100), (350, 130), 255, 12)  # descends to the right by 5.7 deg
+    (_, _, _, slant), = line_blobs(image, (2, 2), (20, 3), 0.35)
+    assert slant == pytest.approx(5.71, abs=0.3)
+    levelled, matrix = level_image(image, slant)
+    (box, height, _, flat), = line_blobs(levelled, (2, 2), (20, 3), 0.35)
+    assert abs(flat) < 0.5 and box.height < 20
+    back = unlevel_box(box, matrix)  # the line's box in the original image holds both ends
+    assert back.x_min <= 50 - 6 + 2 and back.x_max >= 350 + 6 - 2 and back.y_min <= 94 and back.y_max >= 136

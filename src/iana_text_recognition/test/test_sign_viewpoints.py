@@ -126,3 +126,28 @@ def test_every_sign_of_the_simulated_office_has_a_viewpoint_in_front_of_it():
         assert math.hypot(best.x - sign.x, best.y - sign.y) == pytest.approx(config.reading_distance, abs=0.15)
         # Facing the sign's wall: opposite to the direction the plate faces.
         assert math.cos(best.yaw - sign.yaw) < -0.99, sign.room
+
+
+def test_a_visited_viewpoint_of_a_sign_seen_but_not_complete_comes_back_for_a_retry():
+    grid, _ = office()
+    config = ViewpointConfig(max_visits=2, retry_after_sec=10.0)
+    found = find_viewpoints(grid, config)
+    v = found[0]
+    sign = (v.target_x + 0.1, v.target_y, v.yaw + math.pi)  # hangs where v aims, facing it
+    visit = [(v.x, v.y, 100.0)]
+    # Read once (unconfirmed): gone right after the visit, so the controller sees it leave the list...
+    assert v not in pending(found, visit, [], config, 105.0, [sign])
+    # ... and back 10 s later, for a second visit.
+    assert v in pending(found, visit, [], config, 110.0, [sign])
+    # Not a third time.
+    assert v not in pending(found, visit + [(v.x + 0.1, v.y, 130.0)], [], config, 200.0, [sign])
+    # Nothing seen where it aims (the other jamb, a sign on the other face, or none): no retry.
+    assert v not in pending(found, visit, [], config, 200.0, [])
+    assert v not in pending(found, visit, [], config, 200.0, [(sign[0], sign[1], v.yaw)])
+    far = (v.target_x + 1.5, v.target_y + 1.5, sign[2])
+    assert v not in pending(found, visit, [], config, 200.0, [far])
+    # A complete sign there drops it whatever the unfinished list says.
+    assert v not in pending(found, visit, [(sign[0], sign[1], sign[2], True)], config, 200.0, [sign])
+    # max_visits 1: the old behaviour, never again; reports without a time (x, y) count as old visits.
+    assert v not in pending(found, visit, [], ViewpointConfig(max_visits=1), 200.0, [sign])
+    assert v in pending(found, [(v.x, v.y)], [], config, 0.0, [sign])

@@ -84,7 +84,7 @@ class DoorSignMapperNode:
         self.signs = self._load()
         self.signs.forget_travel()
         self.doors = []         # guarded by lock: every door's viewpoints in the current map
-        self.visited = []       # guarded by lock: (x, y) of visited viewpoints, map frame
+        self.visited = []       # guarded by lock: (x, y, time [s]) of visited viewpoints, map frame
         self.published_viewpoints = None
         self.last_viewpoint_search = None
         self.buffer = tf2_ros.Buffer(rospy.Duration(30.0))
@@ -177,14 +177,19 @@ class DoorSignMapperNode:
         else:
             x, y = p.x, p.y
         with self.lock:
-            self.visited.append((float(x), float(y)))
+            self.visited.append((float(x), float(y), rospy.get_time()))
         self.publish_viewpoints()
 
     def publish_viewpoints(self):
         with self.lock:
-            signs = [(s.x, s.y, s.yaw, bool(s.room_number and s.name_lines(self.fusion.min_line_support)))
-                     for s in self.signs.confirmed()]
-            todo = pending(self.doors, self.visited, signs, self.viewpoint_config)
+            signs, unfinished = [], []
+            for s in self.signs.signs:
+                complete = bool(s.room_number and s.name_lines(self.fusion.min_line_support))
+                if s.sightings >= self.fusion.min_sightings:
+                    signs.append((s.x, s.y, s.yaw, complete))
+                if not complete or s.sightings < self.fusion.min_sightings:
+                    unfinished.append((s.x, s.y, s.yaw))
+            todo = pending(self.doors, self.visited, signs, self.viewpoint_config, rospy.get_time(), unfinished)
             frame = self.map_frame
         key = [(round(v.x, 2), round(v.y, 2), round(v.yaw, 2)) for v in todo]
         if key == self.published_viewpoints:

@@ -50,6 +50,11 @@ class ReaderConfig:
     recognize_flattened: bool = False
     crop_padding_ratio: float = 0.2       # of the box height, so ascenders and the deskew stay inside
     max_deskew_deg: float = 10.0          # larger estimates are noise (short words); keystone is smaller
+    # The sign region is levelled before detection when its long lines slant more than min_level_deg (a plate
+    # seen off the image centre by the pitched zoom camera rolls by a few degrees: the axis-aligned boxes of
+    # slanted lines then fuse rows or split words). Up to max_level_deg; long lines: width >= 4 x height.
+    min_level_deg: float = 0.7
+    max_level_deg: float = 15.0
     same_line_gap_ratio: float = 1.0      # of the line height: wider gaps are separate texts
     stacked_line_height_ratio: float = 1.7  # boxes taller than this x the median are fused rows: split
     line_join_max_squared_distance_px2: float = 300.0  # px^2 at the reference scale; thesis 200 (README)
@@ -114,10 +119,11 @@ class SignReader:
         self.lexicon = Lexicon(config.lexicon_words, config.lexicon_phrases, config.lexicon_max_relative_distance)
 
     # -- scale and region --------------------------------------------------------------------------
-    def plan(self, gray: np.ndarray) -> Tuple[float, Box]:
+    def plan(self, gray: np.ndarray) -> Tuple[float, Box, float]:
         """Finds line-shaped text at the native scale; returns the magnification that brings the median
-        line to the reference height, and the region around those lines where the sign can be
-        (the room number sits up to ~7 line heights above the first name line). (1.0, whole image) if none.
+        line to the reference height, the region around those lines where the sign can be
+        (the room number sits up to ~7 line heights above the first name line), and the median slant [deg]
+        of the long lines (0 if there are none). (1.0, whole image, 0.0) if no line is found.
         """
         height, width = gray.shape
         whole = Box(0, 0, width, height)
@@ -126,8 +132,8 @@ class SignReader:
         # The name detector's steps with a (nearly) horizontal smear: at an unknown scale the thesis' 10 px
         # vertical closing would fuse small lines into one block and hide their height. The rotated
         # rectangle of each blob measures a line's height also when perspective slants it.
-        boxes, heights = [], []
-        for box, rotated_height, rotated_width in line_blobs(binary, self.config.name_detection.kernel_grad_shape,
+        boxes, heights, slants = [], [], []
+        for box, rotated_height, rotated_width, slant in line_blobs(binary, self.config.name_detection.kernel_grad_shape,
                                                               (self.config.name_detection.kernel_close_shape[0],
                                                                self.config.estimate_close_height_px),
                                                               self.config.estimate_min_text_ratio):
@@ -135,8 +141,10 @@ class SignReader:
                     and box.height <= height / 4):
                 boxes.append(box)
                 heights.append(rotated_height)
+                if rotated_width >= 4 * rotated_height:
+                    slants.append(slant)
         if not boxes:
-            return 1.0, whole
+            return 1.0, whole, 0.0
         line = float(np.median(heights))
         scale = float(np.clip(self.config.reference_name_line_height_px / line,
                               self.config.min_scale, self.config.max_scale))
@@ -144,7 +152,7 @@ class SignReader:
         region = Box(int(min(b.x_min for b in boxes) - m[0] * line), int(min(b.y_min for b in boxes) - m[1] * line),
                      int(max(b.x_max for b in boxes) + m[2] * line), int(max(b.y_max for b in boxes) + m[3] * line))
         region = Box(max(0, region.x_min), max(0, region.y_min), min(width, region.x_max), min(height, region.y_max))
-        return scale, region
+        return scale, region, float(np.median(slants)) if slants else 0.0
 
     # -- main entry ----------------------------------------------------------------------------------
     def read(self, image: np.ndarray) -> ReadResult:
@@ -167,19 +175,24 @@ class SignReader:
         return result
 
     def _read_polarity(self, gray: np.ndarray) -> Tuple[List[TextReading], float]:
-        scale, region = self.plan(gray)
+        scale, region, slant = self.plan(gray)
         work = gray[region.y_min:region.y_max, region.x_min:region.x_max]
         if abs(scale - 1.0) > 0.05:
             interpolation = cv2.INTER_CUBIC if scale > 1.0 else cv2.INTER_AREA
             work = cv2.resize(work, None, fx=scale, fy=scale, interpolation=interpolation)
         else:
             scale = 1.0
+        level = None
+        if self.config.min_level_deg <= abs(slant) <= self.config.max_level_deg:
+            work_shape = work.shape
+            work, matrix = level_image(work, slant)
+            level = (matrix, work_shape)
         flat = flatten_illumination(work, self.config.background_kernel_px)
         binary = binarize_text(flat, self.config.max_text_brightness)
         candidates = self._detect(binary)
         self._crop(candidates, flat, work, binary)
         self._recognize(candidates)
-        return self._interpret(candidates, scale, (region.x_min, region.y_min)), scale
+        return self._interpret(candidates, scale, (region.x_min, region.y_min), level), scale
 
     # -- steps ---------------------------------------------------------------------------------------
     def _detect(self, binary: np.ndarray) -> List[_Candidate]:
@@ -221,8 +234,13 @@ class SignReader:
             for c, (text, confidence) in zip(group, results):
                 c.text, c.confidence = text, confidence
 
-    def _interpret(self, candidates: List[_Candidate], scale: float, offset: Tuple[int, int]) -> List[TextReading]:
+    def _interpret(self, candidates: List[_Candidate], scale: float, offset: Tuple[int, int],
+                   level: Optional[Tuple[np.ndarray, Tuple[int, ...]]] = None) -> List[TextReading]:
         def to_image(box: Box) -> Box:
+            if level is not None:
+                matrix, (height, width) = level[0], level[1][:2]
+                b = unlevel_box(box, matrix)
+                box = Box(max(0, b.x_min), max(0, b.y_min), min(width, b.x_max), min(height, b.y_max))
             b = box.scaled(1.0 / scale)
             return Box(b.x_min + offset[0], b.y_min + offset[1], b.x_max + offset[0], b.y_max + offset[1])
 
@@ -267,6 +285,31 @@ class SignReader:
             if len(text) >= self.config.min_name_line_chars:
                 readings.append(TextReading(self.lexicon.correct_line(text), KIND_NAME_LINE, box, confidence, text))
         return readings
+
+
+def level_image(image: np.ndarray, slant_deg: float) -> Tuple[np.ndarray, np.ndarray]:
+    """Rotates image so that lines slanting by slant_deg run along x; the canvas grows so nothing is cut and
+    the border repeats the edge pixels (a constant border would draw an edge the detectors find). Returns the
+    levelled image and the 2x3 affine matrix from image to levelled px."""
+    height, width = image.shape[:2]
+    matrix = cv2.getRotationMatrix2D((width / 2.0, height / 2.0), slant_deg, 1.0)
+    cos, sin = abs(matrix[0, 0]), abs(matrix[0, 1])
+    out_width, out_height = int(np.ceil(width * cos + height * sin)), int(np.ceil(width * sin + height * cos))
+    matrix[0, 2] += (out_width - width) / 2.0
+    matrix[1, 2] += (out_height - height) / 2.0
+    levelled = cv2.warpAffine(image, matrix, (out_width, out_height), flags=cv2.INTER_LINEAR,
+                              borderMode=cv2.BORDER_REPLICATE)
+    return levelled, matrix
+
+
+def unlevel_box(box: Box, matrix: np.ndarray) -> Box:
+    """The axis-aligned box, in the image before level_image, around a box of the levelled image."""
+    inverse = cv2.invertAffineTransform(matrix)
+    corners = np.array([[box.x_min, box.y_min, 1.0], [box.x_max, box.y_min, 1.0],
+                        [box.x_max, box.y_max, 1.0], [box.x_min, box.y_max, 1.0]])
+    points = corners @ inverse.T
+    return Box(int(np.floor(points[:, 0].min())), int(np.floor(points[:, 1].min())),
+               int(np.ceil(points[:, 0].max())), int(np.ceil(points[:, 1].max())))
 
 
 def _overlap_ratio(inner: Box, outer: Box) -> float:

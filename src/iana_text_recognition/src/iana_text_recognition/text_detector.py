@@ -76,9 +76,11 @@ def detect_text_boxes(binary: np.ndarray, config: DetectorConfig) -> List[Box]:
 
 
 def line_blobs(binary: np.ndarray, grad_shape, close_shape, min_fill: float):
-    """Smeared text blobs as (axis-aligned box, rotated height, rotated width) [px], for scale estimation.
+    """Smeared text blobs as (axis-aligned box, rotated height, rotated width [px], slant [deg]), for the scale
+    and slant estimate.
 
-    The rotated rectangle's short side is a line's height even when perspective slants the line.
+    The rotated rectangle's short side is a line's height even when perspective slants the line. The slant is
+    the long side's direction in the image, in (-90, 90], positive when the line descends to the right (y down).
     """
     grad_kernel = cv2.getStructuringElement(cv2.MORPH_RECT, tuple(grad_shape))
     edges = cv2.morphologyEx(binary, cv2.MORPH_GRADIENT, grad_kernel)
@@ -86,12 +88,18 @@ def line_blobs(binary: np.ndarray, grad_shape, close_shape, min_fill: float):
     contours, _ = cv2.findContours(smeared, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     blobs = []
     for contour in contours:
-        (_, _), (w, h), _ = cv2.minAreaRect(contour)
+        rectangle = cv2.minAreaRect(contour)
+        (_, _), (w, h), _ = rectangle
         short, long_ = min(w, h), max(w, h)
         if short < 1:
             continue
         if cv2.contourArea(contour) < min_fill * short * long_:
             continue
         x, y, bw, bh = cv2.boundingRect(contour)
-        blobs.append((Box(x, y, x + bw, y + bh), float(short), float(long_)))
+        corners = cv2.boxPoints(rectangle)
+        sides = [corners[(i + 1) % 4] - corners[i] for i in range(2)]
+        dx, dy = max(sides, key=lambda v: float(np.hypot(v[0], v[1])))
+        slant = float(np.degrees(np.arctan2(dy, dx)))
+        slant = slant - 180.0 if slant > 90.0 else slant + 180.0 if slant <= -90.0 else slant
+        blobs.append((Box(x, y, x + bw, y + bh), float(short), float(long_), slant))
     return blobs
