@@ -10,6 +10,19 @@ start_x: -1                     # px; ROI [start_x, end_x) x [start_y, end_y) in
 end_x: 700                      # px
 start_y: 0                      # px
 end_y: 300                      # px
+face_band: true                 # full detection only above the lowest row where a face of interest can appear at the
+                                # head's current tilt (joint_states); the whole ROI while no recent tilt is known.
+                                # Same recall, ~58 % of the CPU at tilt 0 (benchmark_face_band.py, docs/benchmarks.md)
+tilt_joint: tilt_joint          # joint in joint_states that tilts the wide camera (URDF; > 0 looks down)
+tilt_window_sec: 0.3            # s; the most upward tilt within this of the image stamp is used (the head may move)
+joint_state_timeout_sec: 1.0    # s; an older tilt is not trusted (whole ROI searched)
+camera_height: 0.67             # m; wide camera above the floor (URDF: base 0.0102 + 0.58 + 0.03 + 0.03 + 0.02)
+camera_hfov: 1.9199             # rad (110 deg) across the image, equidistant fisheye (thesis §3.2.1, iana_sim)
+camera_vfov: 0.9425             # rad (54 deg)
+face_min_height: 1.0            # m; lowest chin searched: a seated adult (standing people are higher)
+face_min_distance: 0.8          # m; nearest face of interest
+face_max_distance: 4.0          # m; farthest face of interest (~25 px there: beyond, faces are too small to embed anyway)
+face_band_margin: 0.05          # rad (~38 px) below the computed row: servo error, floor slope, a bowed head
 full_detection_interval: 3      # frames; the whole ROI is searched every 3rd frame (and whenever nobody is tracked),
                                 # in between only around recent tracks (a few ms instead of ~90 ms; a newcomer next to
                                 # a tracked person waits at most 2 frames)
@@ -19,14 +32,16 @@ track_search_max_age: 0.5       # s; tracks seen this recently are searched arou
 min_face_size: 40               # px (full resolution); smaller boxes are not embedded (too little detail)
 ignore_images_older_than: 1.0   # s; older frames are dropped unprocessed (buffered frames would lag behind)
 match_threshold: 0.5            # mean Euclidean distance of a track's frames to a person mean: known if <= (benchmark: open set)
-min_track_frames: 3             # frames after which a face is always called known/unknown (entered debounce): each frame
-                                # costs a ~125 ms embedding, 3 frames fit the 0.5 s greeting (benchmark: 100 % known named,
-                                # 0 % strangers named at 3 frames, as at 5)
-early_known_frames: 2           # a clear known face is named after this many frames (0 = wait for min_track_frames):
-early_known_distance: 0.45      # ... if its mean frame distance is <= this (benchmark: 98.6 % of known tracks, no stranger below 0.525)
-early_unknown_frames: 2         # a clear stranger is reported after this many frames (0 = wait):
-early_unknown_distance: 0.55    # ... if the mean distance to everybody is >= this (benchmark: 97 % of strangers at 2 frames;
-                                # no known track's 2-frame mean above 0.515, so none declared unknown)
+min_track_frames: 2             # frames after which a face is called known/unknown (entered debounce): each frame
+                                # costs a ~125 ms embedding, so 2 frames (+ ~90 ms detection, ~70 ms transport) fit the
+                                # 0.5 s greeting (benchmark: 99.9 % of known tracks named, 0 % strangers named at 2 frames)
+early_known_frames: 2           # only act when min_track_frames is raised: a clear known face is named after this many
+early_known_distance: 0.45      # ... frames if its mean frame distance is <= this (benchmark: 98.6 % of known tracks)
+early_unknown_frames: 2         # ... a clear stranger is reported after this many frames
+early_unknown_distance: 0.55    # ... if the mean distance to everybody is >= this (benchmark: 97 % of strangers at 2 frames)
+max_embeddings_per_frame: 1     # faces embedded per frame (0 = all): two faces entering together are then greeted one
+                                # after the other (the one nearest a decision, then the larger, first) instead of both
+                                # after 4 embeddings (~0.6 s); a frame then costs at most detection + one embedding
 same_track_distance: 0.6        # Euclidean; a face continues a track when this close to its recent mean
 overlap_track_distance: 0.75    # Euclidean; ... or this close if its box overlaps the track's last box
 min_track_overlap: 0.3          # intersection over union that counts as "the same place as last frame"

@@ -35,11 +35,14 @@ from iana_person_detection.pipeline import PersonDetectionPipeline, PipelineConf
 PERIOD = 0.1   # s, 10 Hz camera
 
 NO_EARLY = dict(early_known_frames=0, early_unknown_frames=0)
-# name: (scale, upsample, ROI end_y or -1, full_detection_interval, TrackerConfig overrides of the defaults)
+# name: (scale, upsample, ROI end_y or -1, full_detection_interval, TrackerConfig overrides of the defaults
+# (and max_embeddings_per_frame of PipelineConfig))
 VARIANTS = [
     ("baseline: full frame every frame, 5 frames", 0.5, 1, -1, 1, NO_EARLY),
     ("early decisions", 0.5, 1, -1, 1, {}),
-    ("early + tracked ROI (full every 3rd)", 0.5, 1, -1, 3, {}),
+    ("default: 2 frames, tracked ROI (full every 3rd), 1 embedding per frame", 0.5, 1, -1, 3, {}),
+    ("session-3 default: 3 frames, early at 2, all faces embedded", 0.5, 1, -1, 3,
+     dict(min_track_frames=3, max_embeddings_per_frame=0)),
     ("early + tracked ROI + band y < 480", 0.5, 1, 480, 3, {}),
     ("early + tracked ROI + scale 0.4", 0.4, 1, -1, 3, {}),
     ("early + tracked ROI, unknown at 3 >= 0.60 (round-1 default)", 0.5, 1, -1, 3,
@@ -216,8 +219,11 @@ def main():
     for name, scale, upsample, end_y, interval, overrides in chosen:
         detector = DetectorConfig(scale_factor=scale, hog_upsample=upsample, start_x=0 if end_y > 0 else -1,
                                   end_x=1280, start_y=0, end_y=end_y if end_y > 0 else 720)
+        overrides = dict(overrides)
+        limit = overrides.pop("max_embeddings_per_frame", PipelineConfig.max_embeddings_per_frame)
         tracker = TrackerConfig(**overrides)
-        config = PipelineConfig(detector=detector, tracker=tracker, full_detection_interval=interval)
+        config = PipelineConfig(detector=detector, tracker=tracker, full_detection_interval=interval,
+                                max_embeddings_per_frame=limit)
         results = {"known": [], "unknown": []}
         right, named, dropped, stage_cpu = 0, 0, 0, {}
         for truth, photo in trials:

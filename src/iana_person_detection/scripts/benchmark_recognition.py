@@ -101,11 +101,16 @@ def open_set(args, index, emb, found):
     genuine_update, impostor_update = {}, {}
     two_frame = {True: [], False: []}   # known track?: 2-frame mean distances
     # The tracker's rule frame by frame (decide_track, early decisions included): outcome and frame count.
-    rules = {"default: known at 2 <= 0.45, unknown at 2 >= 0.55, always decided at 3": DecisionRule(), "none early": DecisionRule(early_known_frames=0, early_unknown_frames=0),
-             "known at 2 <= 0.45": DecisionRule(early_known_distance=0.45),
-             "unknown at 2 >= 0.60": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.60),
-             "unknown at 2 >= 0.58": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.58),
-             "unknown at 2 >= 0.55": DecisionRule(early_unknown_frames=2, early_unknown_distance=0.55),
+    rules = {"default: always decided at 2 (0.5)": DecisionRule(min_frames=2),
+             "session-3 default: known at 2 <= 0.45, unknown at 2 >= 0.55, always decided at 3":
+                 DecisionRule(min_frames=3, early_known_distance=0.45, early_unknown_distance=0.55),
+             "always decided at 2 (0.48)": DecisionRule(threshold=0.48, min_frames=2),
+             "always decided at 2 (0.52)": DecisionRule(threshold=0.52, min_frames=2),
+             "none early": DecisionRule(min_frames=3, early_known_frames=0, early_unknown_frames=0),
+             "known at 2 <= 0.45, decided at 3": DecisionRule(min_frames=3, early_known_distance=0.45),
+             "unknown at 2 >= 0.60, decided at 3": DecisionRule(min_frames=3, early_unknown_frames=2, early_unknown_distance=0.60),
+             "unknown at 2 >= 0.58, decided at 3": DecisionRule(min_frames=3, early_unknown_frames=2, early_unknown_distance=0.58),
+             "unknown at 2 >= 0.55, decided at 3": DecisionRule(min_frames=3, early_unknown_frames=2, early_unknown_distance=0.55),
              "known at 2 <= 0.40, always decided at 3": DecisionRule(min_frames=3, early_known_distance=0.40),
              "known at 2 <= 0.45, always decided at 5": DecisionRule(min_frames=5, early_known_distance=0.45),
              "session-2 default (known at 2 <= 0.40, decided at 5)": DecisionRule(min_frames=5, early_known_distance=0.40)}

@@ -168,3 +168,28 @@ def test_between_full_detections_faces_are_searched_only_around_tracks(embedding
     # Nancy is not searched for until the next full detection, then tracked like Kofi.
     assert [len(r.faces) for r in results] == [1, 1, 1, 2, 2, 2]
     assert len({tid for r in results[3:] for tid in r.track_ids}) == 2
+
+
+def test_two_faces_entering_together_are_embedded_one_per_frame_nearest_decision_first(embeddings, embedder):
+    gallery = Gallery([KnownPerson(4, "Kofi", embeddings["Kofi_Annan"][:5])])
+    frame = frame_with(lfw_images("Kofi_Annan")[5], 50, 100, zoom=2.0)     # face ~220 px: the nearer person
+    frame[250:500, 800:1050] = lfw_images("Nancy_Pelosi")[0]               # face ~110 px, a stranger
+    detector = DetectorConfig(scale_factor=0.5, hog_upsample=1)
+
+    def run(limit):
+        config = PipelineConfig(detector=detector, max_embeddings_per_frame=limit)
+        pipeline = PersonDetectionPipeline(config, gallery, embedder=embedder)
+        results = [pipeline.process(frame, stamp=0.1 * k) for k in range(5)]
+        entered = [(k, e.person.name if e.person else None) for k, r in enumerate(results) for e in r.entered]
+        return results, entered
+
+    results, entered = run(1)
+    assert [len(r.faces) for r in results] == [2] * 5
+    # Kofi (larger, then a pending track) is embedded in frames 0 and 1 and greeted after 2 embeddings;
+    # Nancy waits, keeps id 0 until embedded, then is decided after her own 2 frames.
+    assert [(r.embedded, r.deferred) for r in results[:4]] == [(1, 1), (1, 1), (1, 0), (1, 0)]
+    assert entered == [(1, "Kofi"), (3, None)]
+    assert 0 in results[0].track_ids and 0 not in results[2].track_ids
+    # Without the limit both faces are embedded in every frame and decided together.
+    results, entered = run(0)
+    assert [r.embedded for r in results[:2]] == [2, 2] and sorted(entered, key=str) == [(1, "Kofi"), (1, None)]

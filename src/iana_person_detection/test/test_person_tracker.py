@@ -109,7 +109,8 @@ def test_clear_cases_are_decided_early_and_close_ones_wait_for_min_track_frames(
 
 def test_unknown_at_two_frames_reports_a_clear_stranger_early_and_a_close_one_later():
     # The rule evaluated in docs/benchmarks.md: unknown at 2 frames if >= 0.55, else at min_track_frames.
-    config = TrackerConfig(early_unknown_frames=2, early_unknown_distance=0.55, same_track_distance=0.9)
+    config = TrackerConfig(min_track_frames=3, early_unknown_frames=2, early_unknown_distance=0.55,
+                           same_track_distance=0.9)
     k, event = first_event(PersonTracker(config, gallery()),
                            [frame(STRANGER, 1600 + i) for i in range(8)])
     assert k == 1 and event.person is None and event.distance >= 0.55
@@ -117,6 +118,17 @@ def test_unknown_at_two_frames_reports_a_clear_stranger_early_and_a_close_one_la
     near = [(ALICE + unit(1700 + i, 0.50)).astype(np.float32) for i in range(8)]
     k, event = first_event(PersonTracker(config, gallery()), near)
     assert k == config.min_track_frames - 1 == 2 and event.person is None and 0.5 < event.distance < 0.55
+
+
+def test_default_decides_every_track_at_two_frames_by_the_match_threshold():
+    # The session-4 default (docs/benchmarks.md: 99.9 % known named, 0 % strangers named at 2 frames).
+    config = TrackerConfig(same_track_distance=0.9)
+    assert config.min_track_frames == 2
+    near = [(ALICE + unit(1700 + i, 0.50)).astype(np.float32) for i in range(8)]
+    k, event = first_event(PersonTracker(config, gallery()), near)
+    assert k == 1 and event.person is None and 0.5 < event.distance < 0.55
+    k, event = first_event(PersonTracker(config, gallery()), [frame(ALICE, 1800 + i) for i in range(8)])
+    assert k == 1 and event.person.name == "Alice"
 
 
 def test_nobody_is_decided_before_the_gallery_is_loaded():

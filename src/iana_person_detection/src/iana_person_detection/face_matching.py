@@ -144,15 +144,16 @@ def identify(gallery: Gallery, track_embeddings: np.ndarray, threshold: float) -
 class DecisionRule:
     """When a track of n frames is decided (thesis: known / unknown), see decide_track.
 
-    The early branches exist because every frame costs an embedding (~125 ms CPU): a face needs
-    ~90 ms (full detection) + n x 125 ms before it is decided, so the 0.5 s greeting target allows
-    n <= 3. Clear cases are decided at 2 frames; the open-set benchmark (docs/benchmarks.md) measured
-    that no stranger's 2-frame mean came within 0.525 of a person mean and no known track's exceeded
-    0.515, and deciding every track at 3 frames (0.5) named all 3 600 known tracks and no stranger.
+    Every frame costs an embedding (~125 ms CPU): a face needs ~90 ms (full detection) + n x 125 ms
+    plus ~70 ms of image transport before the event arrives, so the 0.5 s greeting target allows
+    n = 2. The open-set benchmark (docs/benchmarks.md) measured that no stranger's 2-frame mean came
+    within 0.525 of a person mean and that only 0.1 % of known tracks' exceeded 0.5: deciding every
+    track at 2 frames (0.5) named 99.9 % of 3 600 known tracks and no stranger. The early branches
+    only act when min_frames is raised above them.
     """
 
     threshold: float = 0.5               # mean frame distance for "known" once min_frames are seen
-    min_frames: int = 3                  # frames after which the track is always decided
+    min_frames: int = 2                  # frames after which the track is always decided
     early_known_frames: int = 2          # 0 disables; known this early if the mean distance is ...
     early_known_distance: float = 0.45   # ... at most this
     early_unknown_frames: int = 2        # 0 disables; unknown this early if the mean distance is ...

@@ -15,9 +15,10 @@ import rospy
 from iana_msgs.msg import (FaceBoundingBox, FaceBoundingBoxes, FaceVector, KnownPersonEntered,
                            KnownPersonLeft, UnknownPersonEntered, UnknownPersonLeft)
 from iana_msgs.srv import GetAllPersons, UpdatePersonFeatures
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import Header
 
+from .face_band import FaceBand, FaceBandConfig, TiltHistory
 from .face_detection import DetectorConfig, ModelError, create_detector
 from .face_embedding import FaceEmbedder
 from .face_matching import Gallery, KnownPerson
@@ -64,7 +65,20 @@ def read_config() -> PipelineConfig:
                           full_detection_interval=int(p("full_detection_interval", c.full_detection_interval)),
                           track_search_margin=float(p("track_search_margin", c.track_search_margin)),
                           track_search_face_px=int(p("track_search_face_px", c.track_search_face_px)),
-                          track_search_max_age=float(p("track_search_max_age", c.track_search_max_age)))
+                          track_search_max_age=float(p("track_search_max_age", c.track_search_max_age)),
+                          max_embeddings_per_frame=int(p("max_embeddings_per_frame", c.max_embeddings_per_frame)))
+
+
+def read_band() -> FaceBand:
+    """The face band from the node's private parameters (see config/person_detection.yaml)."""
+    d = FaceBandConfig()
+    def p(name, default):
+        return float(rospy.get_param("~" + name, default))
+    return FaceBand(FaceBandConfig(
+        camera_height=p("camera_height", d.camera_height), hfov=p("camera_hfov", d.hfov),
+        vfov=p("camera_vfov", d.vfov), min_face_height=p("face_min_height", d.min_face_height),
+        min_distance=p("face_min_distance", d.min_distance), max_distance=p("face_max_distance", d.max_distance),
+        margin=p("face_band_margin", d.margin)))
 
 
 def vectors_to_msg(vectors):
@@ -88,6 +102,11 @@ class PersonDetectionNode:
         self.last_stamp = None        # stamp of the newest processed image
         self.last_processed = None    # ROS time when it was processed
         self.camera_silent = False
+        self.band = read_band() if rospy.get_param("~face_band", True) else None
+        self.tilts = TiltHistory(str(rospy.get_param("~tilt_joint", "tilt_joint")),
+                                 float(rospy.get_param("~tilt_window_sec", 0.3)),
+                                 float(rospy.get_param("~joint_state_timeout_sec", 1.0)))
+        self.band_active = None       # for logging changes of the band's state only
         self._load_models()
         self.faces_pub = rospy.Publisher("iana/faces_detected", FaceBoundingBoxes, queue_size=5)
         self.known_entered_pub = rospy.Publisher("iana/person_detection/known/entered", KnownPersonEntered, queue_size=10)
@@ -97,6 +116,8 @@ class PersonDetectionNode:
         self.get_all = rospy.ServiceProxy("get_all_persons", GetAllPersons)
         self.update_features = rospy.ServiceProxy("update_person_features", UpdatePersonFeatures)
         # queue 1 + a large buffer: otherwise rospy keeps stale 1280x720 frames in its socket buffer.
+        if self.band is not None:
+            rospy.Subscriber("joint_states", JointState, self.handle_joint_states, queue_size=20)
         rospy.Subscriber("wide_camera/image_raw", Image, self.handle_image, queue_size=1, buff_size=2 ** 25)
         rospy.Timer(rospy.Duration(0.25), self.check_left)
         period = float(rospy.get_param("~gallery_refresh_period_sec", 5.0))
@@ -115,6 +136,32 @@ class PersonDetectionNode:
         rospy.loginfo("person detection ready (detector %s, scale %.2f)",
                       self.config.detector.detector, self.config.detector.scale_factor)
 
+    def handle_joint_states(self, msg: JointState):
+        if len(msg.name) != len(msg.position):
+            rospy.logwarn_throttle(10.0, "joint_states with %d names and %d positions ignored"
+                                   % (len(msg.name), len(msg.position)))
+            return
+        stamp = msg.header.stamp.to_sec() or rospy.Time.now().to_sec()
+        with self.lock:
+            self.tilts.add(stamp, msg.name, msg.position)
+
+    def _max_face_row(self, stamp: float, width: int, height: int):
+        """Row bound of the face band for this image, None (whole ROI) without a recent tilt."""
+        if self.band is None:
+            return None
+        with self.lock:
+            tilt = self.tilts.tilt_for(stamp)
+        active = tilt is not None
+        if active != self.band_active:
+            self.band_active = active
+            if active:
+                rospy.loginfo("face band on: full detection above row %d at tilt %.3f rad",
+                              self.band.max_row(tilt, width, height), tilt)
+            else:
+                rospy.loginfo("no recent %s in joint_states: full detection searches the whole ROI",
+                              self.tilts.joint)
+        return self.band.max_row(tilt, width, height)
+
     def handle_image(self, msg: Image):
         if self.pipeline is None:
             rospy.logerr_throttle(10.0, "person detection has no models; image ignored (see the first error)")
@@ -126,9 +173,10 @@ class PersonDetectionNode:
             return
         now = rospy.Time.now().to_sec()
         stamp = msg.header.stamp.to_sec() or now
+        max_face_row = self._max_face_row(stamp, rgb.shape[1], rgb.shape[0])
         with self.lock:
             try:
-                result = self.pipeline.process(rgb, stamp, now)
+                result = self.pipeline.process(rgb, stamp, now, max_face_row)
             except (RuntimeError, ValueError) as error:
                 rospy.logerr_throttle(5.0, "person detection failed on an image: %s" % error)
                 return

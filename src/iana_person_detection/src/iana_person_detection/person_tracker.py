@@ -27,7 +27,7 @@ class TrackerConfig:
     """Tracker parameters (times in seconds of the image stamps)."""
 
     match_threshold: float = 0.5          # mean frame distance to a person mean, see face_matching
-    min_track_frames: int = 3             # frames averaged before deciding known / unknown
+    min_track_frames: int = 2             # frames averaged before deciding known / unknown
     early_known_frames: int = 2           # a clear known face is decided after this many frames (0: never early)
     early_known_distance: float = 0.45    # ... when its mean frame distance is at most this
     early_unknown_frames: int = 2         # a clear stranger is decided after this many frames (0: never early)
@@ -174,6 +174,44 @@ class PersonTracker:
                 best.last_box = (box.x_min, box.y_min, box.x_max, box.y_max)
             claims.append(best.id if best is not None else None)
         return claims
+
+    def embedding_priority(self, boxes: Sequence) -> List[Tuple[int, int]]:
+        """Sort keys (lower first) for boxes that need an embedding, when not all fit in one frame.
+
+        A box in the place of a pending track comes first (its next embedding may decide it, so one
+        person is greeted at 2 frames instead of two people at 4), then a face in no track's place,
+        then a decided track due for re-embedding; within a kind the larger (nearer) face first.
+        """
+        keys = []
+        for box in boxes:
+            here = [t for t in self._tracks.values() if _iou(box, t.last_box) >= self.config.min_track_overlap]
+            kind = 0 if any(t.state == PENDING for t in here) else (2 if here else 1)
+            keys.append((kind, -(box.x_max - box.x_min) * (box.y_max - box.y_min)))
+        return keys
+
+    def hold_without_embedding(self, stamp: float, boxes: Sequence) -> List[int]:
+        """Marks the track in each deferred box's place as seen at stamp (no embedding this frame).
+
+        The track (any state) whose last box overlaps by min_reuse_overlap keeps being searched
+        around and does not time out while it waits for an embedding; returns its id, 0 where no
+        track is in that place (the face is found again by the next full detection).
+        """
+        ids = []
+        used = set()
+        for box in boxes:
+            best, best_iou = None, self.config.min_reuse_overlap
+            for track in self._tracks.values():
+                overlap = _iou(box, track.last_box)
+                if track.id not in used and overlap >= best_iou:
+                    best, best_iou = track, overlap
+            if best is None:
+                ids.append(0)
+                continue
+            used.add(best.id)
+            best.last_seen = max(best.last_seen, stamp)
+            best.last_box = (box.x_min, box.y_min, box.x_max, box.y_max)
+            ids.append(best.id)
+        return ids
 
     def recent_boxes(self, stamp: float, max_age: float) -> List[Tuple[int, int, int, int]]:
         """Last boxes (x0, y0, x1, y1) of the tracks seen at most max_age before stamp."""

@@ -1,0 +1,89 @@
+"""face_band: the image rows where faces of interest can appear, for the head's tilt."""
+
+import math
+
+import numpy as np
+import pytest
+
+from iana_person_detection.face_band import (FaceBand, FaceBandConfig, TiltHistory, lowest_face_row,
+                                             project_equidistant, to_optical)
+from iana_person_detection.face_detection import DetectorConfig
+from iana_person_detection.pipeline import PersonDetectionPipeline, PipelineConfig
+from iana_person_detection.face_matching import Gallery
+
+from photos import frame_with, lfw_images
+
+W, H = 1280, 720
+
+
+def test_projection_puts_the_optical_axis_at_the_centre_and_the_fov_at_the_edges():
+    c = FaceBandConfig()
+    u, v, front = project_equidistant(to_optical(np.array([3.0]), np.array([0.0]), np.array([0.0]), 0.0),
+                                      W, H, c.hfov, c.vfov)
+    assert (u[0], v[0], front[0]) == (640.0, 360.0, True)
+    # Half the horizontal field to the left lands on the left edge; half the vertical field up on the top.
+    a, e = c.hfov / 2, c.vfov / 2
+    u, v, _ = project_equidistant(to_optical(np.array([math.cos(a), math.cos(e)]), np.array([math.sin(a), 0.0]),
+                                             np.array([0.0, math.sin(e)]), 0.0), W, H, c.hfov, c.vfov)
+    assert u[0] == pytest.approx(0.0, abs=1e-6) and v[1] == pytest.approx(0.0, abs=1e-6)
+    # Tilting down moves a point straight ahead up in the image.
+    _, v, _ = project_equidistant(to_optical(np.array([3.0]), np.array([0.0]), np.array([0.0]), 0.2),
+                                  W, H, c.hfov, c.vfov)
+    assert v[0] == pytest.approx(360 - 0.2 * 360 / (c.vfov / 2), abs=0.5)
+
+
+@pytest.mark.parametrize("tilt", [-0.5, -0.25, -0.1, 0.0, 0.1, 0.3])
+def test_every_face_of_interest_in_view_lies_above_the_row(tilt):
+    c = FaceBandConfig()
+    row = lowest_face_row(c, tilt, W, H)
+    rng = np.random.default_rng(int(1000 * (tilt + 1)))
+    n = 20000
+    d = rng.uniform(c.min_distance, c.max_distance, n)
+    a = rng.uniform(-c.hfov / 2, c.hfov / 2, n)
+    h = rng.uniform(c.min_face_height, 2.0, n)
+    u, v, front = project_equidistant(to_optical(d * np.cos(a), d * np.sin(a), h - c.camera_height, tilt),
+                                      W, H, c.hfov, c.vfov)
+    seen = front & (u >= 0) & (u < W) & (v >= 0) & (v < H)
+    assert np.all(v[seen] < row)
+    # ... and the band is not the whole image: the margin is ~38 px, not more.
+    if 0 < row < H:
+        assert row - np.max(v[seen & (h < c.min_face_height + 0.02)]) < 60
+
+
+def test_band_grows_when_the_head_looks_up_and_vanishes_when_it_looks_far_down():
+    c = FaceBandConfig()
+    rows = [lowest_face_row(c, t, W, H) for t in (-0.6, -0.2, 0.0, 0.2, 0.8)]
+    assert rows == sorted(rows, reverse=True)
+    assert rows[0] == H and rows[-1] == 0
+    # Tilt 0: chins at >= 1.0 m up to 4 m away stay in the upper half (the camera is at 0.67 m).
+    assert 300 < rows[2] < H / 2
+
+
+def test_face_band_needs_a_finite_tilt_and_never_cuts_within_its_rounding():
+    band = FaceBand(FaceBandConfig())
+    assert band.max_row(None, W, H) is None and band.max_row(float("nan"), W, H) is None
+    for tilt in np.linspace(-0.3, 0.3, 61):
+        assert band.max_row(float(tilt), W, H) >= lowest_face_row(band.config, float(tilt), W, H)
+
+
+def test_tilt_history_takes_the_most_upward_tilt_near_the_image_and_forgets_stale_ones():
+    tilts = TiltHistory("tilt_joint", window=0.3, timeout=1.0)
+    assert tilts.tilt_for(5.0) is None
+    tilts.add(4.8, ["pan_joint", "tilt_joint"], [0.4, -0.10])
+    tilts.add(4.9, ["pan_joint", "tilt_joint"], [0.4, -0.20])
+    tilts.add(5.0, ["tilt_joint"], [float("nan")])   # ignored
+    tilts.add(5.05, ["pan_joint"], [0.1])            # no tilt in it
+    assert tilts.tilt_for(5.0) == -0.20
+    assert tilts.tilt_for(5.19) == -0.20 and tilts.tilt_for(5.25) == -0.20
+    assert tilts.tilt_for(6.5) is None                # newest sample 1.6 s older than the image
+
+
+def test_full_detection_searches_only_above_the_band_row():
+    photo = lfw_images("Kofi_Annan")[5]
+    frame = frame_with(photo, 500, 400, zoom=1.0)    # face centre near row 525
+    pipeline = PersonDetectionPipeline(PipelineConfig(detector=DetectorConfig(scale_factor=0.5, hog_upsample=1)),
+                                       Gallery())
+    assert len(pipeline.process(frame, 0.0).faces) == 1
+    assert len(pipeline.process(frame, 10.0, max_face_row=H).faces) == 1
+    assert pipeline.process(frame, 20.0, max_face_row=400).faces == []
+    assert pipeline.process(frame, 30.0, max_face_row=0).faces == []
