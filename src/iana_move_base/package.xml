@@ -34,5 +34,6 @@
   <test_depend>actionlib_msgs</test_depend>
   <test_depend>iana_msgs</test_depend>
   <test_depend>iana_sim</test_depend>
+  <test_depend>iana_slam_cpp</test_depend>
   <test_depend>robot_state_publisher</test_depend>
 </package>

@@ -1,7 +1,7 @@
 # DWA local planner (DWAPlannerROS namespace, names as dwa_local_planner). Starting point: turtlebot_navigation.
 DWAPlannerROS:
   max_vel_x: 0.5               # [m/s] turtlebot's cap; the Kobuki does 0.7, but 0.5 keeps stopping distance short indoors
-  min_vel_x: 0.0               # [m/s] never reverse: the lidar's dead angle is behind the robot
+  min_vel_x: 0.0               # [m/s] no reversing while driving: the lidar's dead angle is behind the robot (evade_vel_x below)
   max_vel_theta: 2.0           # [rad/s] turtlebot's 5.0 exceeds the Kobuki's 3.14; 2.0 keeps arcs smooth
   min_in_place_vel_theta: 0.4  # [rad/s] turtlebot min_rot_vel: slower in-place turns stall on the Kobuki
   acc_lim_x: 1.0               # [m/s^2] turtlebot / Kobuki
@@ -29,3 +29,10 @@ DWAPlannerROS:
   mover_horizon: 4.0           # [s] length of a mover's lane: 3.6 m at 0.9 m/s, about the lidar's tracking range
   mover_comfort: 0.6           # [m] lane gaps below this are penalised
   mover_scale: 200.0           # [1/m] >> path_distance_bias (32): stepping 0.5 m aside is cheap against a lane
+  # Yielding: when a walking person's predicted path reaches the standing robot within evade_horizon and no
+  # arc avoids them (or the robot is at its goal), the robot takes the motion that keeps the largest gap to them
+  # over evade_horizon, backing off at up to evade_vel_x if that is what keeps clear. The people do not give way:
+  # standing in a lane meant being walked into (session-3 imvs_office benchmark). Reversing is blind (dead
+  # angle): it is used only here, slowly, into cells the local costmap knows to be free (map walls included).
+  evade_vel_x: 0.15            # [m/s] 0 disables reversing (the robot then only turns or drives aside)
+  evade_horizon: 3.0           # [s] 2.7 m at 0.9 m/s

@@ -31,6 +31,9 @@ moving_obstacles:
   history: 0.8               # [s] centroids the velocity is fitted over (6 scans at 7 Hz)
   min_speed: 0.3             # [m/s] slower tracks are static: centroid jitter of boxes seen from a moving robot
   max_missing: 0.5           # [s] a track unseen for longer is dropped
+  # [s] ... unless the scan cannot see where it should be (the 40 deg dead angle behind the robot, occlusion):
+  # then it is predicted on this long. A person overtaking the robot walks into the dead angle.
+  max_coast: 2.0
   min_radius: 0.2            # [m] a person seen from one side shows only part of the body
   # [s] while every free arc meets a walking person the robot stands and waits (no recoveries: a rotate
   # recovery would turn it in the person's way); after this long the normal patience/recoveries take over.

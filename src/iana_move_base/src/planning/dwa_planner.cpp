@@ -90,10 +90,10 @@ double DwaPlanner::GoalDistance(const CostGrid& costmap, const Point2& target, d
   return std::max(straight, static_cast<double>(f));
 }
 
-bool DwaPlanner::Simulate(const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
-                          std::vector<Pose2>* traj, int* max_cost) const {
+bool DwaPlanner::SimulateFor(double duration, const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
+                             std::vector<Pose2>* traj, int* max_cost) const {
   const GridGeometry& g = costmap.geometry;
-  const double T = config_.sim_time;
+  const double T = duration;
   // Check often enough in both distance (sim_granularity) and heading (0.1 rad, dwa's angular granularity).
   const int steps = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(vel.v) * T / config_.sim_granularity,
                                                                     std::fabs(vel.w) * T / 0.1))));
@@ -158,6 +158,71 @@ double DwaPlanner::MoverGap(const std::vector<Pose2>& traj, bool* rejected) cons
   return best;
 }
 
+double DwaPlanner::PredictedGap(const std::vector<Pose2>& traj, double duration, double horizon) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (movers_.empty() || traj.empty()) return best;
+  const double step = traj.size() > 1 ? duration / (traj.size() - 1) : duration;
+  constexpr double kDt = 0.05;  // [s] 4.5 cm of a person at 0.9 m/s
+  const int n = static_cast<int>(std::ceil(horizon / kDt));
+  for (const MovingObstacle& m : movers_) {
+    const double reach = config_.robot_radius + m.radius;
+    for (int k = 0; k <= n; ++k) {
+      const double t = std::min(horizon, k * kDt);
+      const size_t i = std::min(traj.size() - 1, static_cast<size_t>(std::lround(t / step)));
+      best = std::min(best, std::hypot(m.x + m.vx * t - traj[i].x, m.y + m.vy * t - traj[i].y) - reach);
+    }
+  }
+  return best;
+}
+
+bool DwaPlanner::Yield(const CostGrid& costmap, const Pose2& pose, const Velocity& current, double gap_to_beat,
+                       const Velocity& preferred, DwaResult* result) const {
+  if (movers_.empty()) return false;
+  const double horizon = config_.evade_horizon;
+  const double stand_gap = PredictedGap({pose}, 0.0, horizon);
+  if (stand_gap >= config_.mover_clearance) return false;  // nobody reaches the standing robot: waiting is safe
+  // Target velocities the base reaches within half a second; each is simulated for the whole horizon at constant
+  // velocity (the prediction of the movers is no better than that either).
+  constexpr double kReach = 0.5;  // [s]
+  auto clamp = [](double x, double lo, double hi) { return std::min(hi, std::max(lo, x)); };
+  const double v_lo = clamp(current.v - config_.acc_lim_x * kReach, -config_.evade_vel_x, config_.max_vel_x);
+  const double v_hi = clamp(current.v + config_.acc_lim_x * kReach, -config_.evade_vel_x, config_.max_vel_x);
+  const double w_lo = clamp(current.w - config_.acc_lim_theta * kReach, -config_.max_vel_theta, config_.max_vel_theta);
+  const double w_hi = clamp(current.w + config_.acc_lim_theta * kReach, -config_.max_vel_theta, config_.max_vel_theta);
+  constexpr int kNv = 7, kNw = 11;
+  // Gaps beyond mover_comfort are all good enough; among them (and among equal gaps) the least reversing and the
+  // motion closest to `preferred` (the best scored arc, or standing) win, by centimetre-sized tie-breaks.
+  auto key = [this, &preferred](double gap, double v, double w) {
+    return std::min(gap, config_.mover_comfort) - 0.1 * std::max(0.0, -v) - 0.02 * std::fabs(v - preferred.v) -
+           0.01 * std::fabs(w - preferred.w);
+  };
+  double best_key = std::min(std::max(stand_gap, gap_to_beat), config_.mover_comfort) + 0.01;
+  bool found = false;
+  std::vector<Pose2> traj;
+  for (int iv = 0; iv < kNv; ++iv) {
+    const double v = v_lo + (v_hi - v_lo) * iv / (kNv - 1);
+    for (int iw = 0; iw <= kNw; ++iw) {
+      const double w = iw == kNw ? 0.0 : w_lo + (w_hi - w_lo) * iw / (kNw - 1);
+      if (std::fabs(v) < 1e-3 && std::fabs(w) < config_.min_in_place_vel_theta) continue;  // stalls the base
+      int max_cost = 0;
+      if (!SimulateFor(horizon, costmap, pose, {v, w}, &traj, &max_cost)) continue;
+      const double k = key(PredictedGap(traj, horizon, horizon), v, w);
+      if (k > best_key) {
+        best_key = k;
+        found = true;
+        result->cmd = {v, w};
+        result->best_trajectory = traj;
+      }
+    }
+  }
+  if (!found) return false;
+  result->ok = true;
+  result->yielding = true;
+  result->blocked_by_movers = true;
+  result->error.clear();
+  return true;
+}
+
 DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose, const Velocity& current,
                                       const std::vector<Point2>& plan, double goal_yaw) {
   DwaResult result;
@@ -170,6 +235,10 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
   const double goal_dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
   if (goal_dist <= config_.xy_goal_tolerance) xy_reached_ = true;  // latched: no re-approach on drift
 
+  if (xy_reached_ && Yield(costmap, pose, current, -std::numeric_limits<double>::infinity(), Velocity(), &result)) {
+    xy_reached_ = false;  // pushed off the goal: approach it again once the person has passed
+    return result;
+  }
   if (xy_reached_) {
     result.ok = true;
     result.rotating_to_goal = true;
@@ -280,11 +349,24 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
     }
   }
   if (!std::isfinite(best_score)) {
+    const double no_gap = -std::numeric_limits<double>::infinity();
+    if (blocked_by_movers > 0 && Yield(costmap, pose, current, no_gap, Velocity(), &result)) {
+      return result;
+    }
     result.blocked_by_movers = blocked_by_movers > 0;
     result.error = result.blocked_by_movers ? "every free trajectory meets a moving obstacle (waiting)"
                                             : "no collision-free trajectory (obstacle ahead)";
     result.cmd = {};
     return result;
+  }
+  // The best arc clears the movers within sim_time, but standing at its end someone may still walk into the
+  // robot (a slow arc in a lane, a person catching up from behind): then yield if that keeps a larger gap.
+  if (!movers_.empty()) {
+    const double arc_gap = PredictedGap(result.best_trajectory, config_.sim_time, config_.evade_horizon);
+    if (arc_gap < config_.mover_clearance) {
+      DwaResult yielding = result;
+      if (Yield(costmap, pose, current, arc_gap, result.cmd, &yielding)) return yielding;
+    }
   }
   result.ok = true;
   return result;

@@ -132,7 +132,13 @@ void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std
   std::vector<Track> kept;
   kept.reserve(tracks_.size() + clusters.size());
   for (Track& tr : tracks_) {
-    if (stamp - tr.obs.back().t <= config_.max_missing) kept.push_back(std::move(tr));
+    const Observation& last = tr.obs.back();
+    const double age = stamp - last.t;
+    bool keep = age <= config_.max_missing;
+    if (!keep && age <= config_.max_coast && IsMover(tr)) {
+      keep = !SeenThrough(sensor, points, last.x + tr.vx * age, last.y + tr.vy * age, tr.radius);
+    }
+    if (keep) kept.push_back(std::move(tr));
   }
   for (size_t ci = 0; ci < clusters.size(); ++ci) {
     if (cluster_used[ci]) continue;
@@ -144,11 +150,29 @@ void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std
   tracks_.swap(kept);
 }
 
+bool MovingObstacleTracker::IsMover(const Track& tr) const {
+  return static_cast<int>(tr.obs.size()) >= config_.min_observations && std::hypot(tr.vx, tr.vy) >= config_.min_speed;
+}
+
+bool MovingObstacleTracker::SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y,
+                                        double radius) {
+  const double dist = std::hypot(x - sensor.x, y - sensor.y);
+  if (dist <= radius) return false;  // the sensor is inside the predicted disc: no beam can pass it
+  const double bearing = std::atan2(y - sensor.y, x - sensor.x);
+  const double half_width = std::asin(radius / dist);
+  for (const Point2& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const double a = std::atan2(p.y - sensor.y, p.x - sensor.x) - bearing;
+    if (std::fabs(std::atan2(std::sin(a), std::cos(a))) > half_width) continue;
+    if (std::hypot(p.x - sensor.x, p.y - sensor.y) > dist + radius) return true;
+  }
+  return false;
+}
+
 std::vector<MovingObstacle> MovingObstacleTracker::Movers() const {
   std::vector<MovingObstacle> movers;
   for (const Track& tr : tracks_) {
-    if (static_cast<int>(tr.obs.size()) < config_.min_observations) continue;
-    if (std::hypot(tr.vx, tr.vy) < config_.min_speed) continue;
+    if (!IsMover(tr)) continue;
     const Observation& last = tr.obs.back();
     const double age = last_stamp_ - last.t;  // a track missed in the last scan is carried forward
     movers.push_back({last.x + tr.vx * age, last.y + tr.vy * age, tr.vx, tr.vy, tr.radius});

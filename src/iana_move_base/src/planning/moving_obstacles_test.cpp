@@ -95,9 +95,38 @@ TEST(MovingObstacleTracker, ATrackNotSeenForLongIsDropped) {
   MovingObstacleTracker tracker;
   for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{2.0 + 0.1 * k, 0.0, 0.22}}, {}));
   EXPECT_EQ(tracker.Movers().size(), 1u);
-  tracker.Update(2.0, {0.0, 0.0}, Scan({0.0, 0.0}, {}, {}));
+  // Nothing in sight for longer than max_coast (an empty scan cannot contradict a prediction, so max_missing
+  // alone does not drop it: AMoverTheScanSeesThroughIsNotCoasted).
+  tracker.Update(3.0, {0.0, 0.0}, Scan({0.0, 0.0}, {}, {}));
   EXPECT_TRUE(tracker.Movers().empty());
   EXPECT_EQ(tracker.track_count(), 0u);
+}
+
+TEST(MovingObstacleTracker, AMoverInTheDeadAngleIsPredictedOnUntilMaxCoast) {
+  MovingObstacleTracker tracker;
+  for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{-2.0 + 0.9 * k / 7.0, 0.0, 0.22}}, {}));
+  ASSERT_EQ(tracker.Movers().size(), 1u);
+  // The person walks on into a sector without echoes (the lidar's dead angle): NaN beams cannot contradict him.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Point2> blind(360, Point2{nan, nan});
+  tracker.Update(1.5, {0.0, 0.0}, blind);
+  const std::vector<MovingObstacle> coasted = tracker.Movers();
+  ASSERT_EQ(coasted.size(), 1u);
+  EXPECT_NEAR(coasted[0].x, -2.0 + 0.9 * 1.5, 0.25);  // predicted on at its velocity
+  tracker.Update(4 / 7.0 + 2.1, {0.0, 0.0}, blind);  // longer than max_coast (2 s) unseen
+  EXPECT_TRUE(tracker.Movers().empty());
+}
+
+TEST(MovingObstacleTracker, AMoverTheScanSeesThroughIsNotCoasted) {
+  MovingObstacleTracker tracker;
+  const std::vector<Segment> wall = {{-5.0, 1.5, 8.0, 1.5}, {-5.0, -1.5, 8.0, -1.5}, {-4.0, -1.5, -4.0, 1.5}};
+  for (int k = 0; k < 5; ++k) {
+    tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{-2.0 + 0.9 * k / 7.0, 0.0, 0.22}}, wall));
+  }
+  ASSERT_EQ(tracker.Movers().size(), 1u);
+  // 0.8 s later the beams towards where he would be reach the wall behind: he is not there (turned away).
+  tracker.Update(4 / 7.0 + 0.8, {0.0, 0.0}, Scan({0.0, 0.0}, {}, wall));
+  EXPECT_TRUE(tracker.Movers().empty());
 }
 
 // Closed loop in a 2.5 m corridor (the imvs_office corridor's width): the robot drives east to a goal 8 m away,
@@ -182,6 +211,75 @@ TEST(MovingObstacleTracker, WithoutPredictionTheSameEncounterEndsInContact) {
   int contacts = 0;
   for (double person_y : {0.0, 0.2, -0.3}) contacts += RunCorridor(false, person_y).min_gap_moving < 0.01;
   EXPECT_GT(contacts, 0);
+}
+
+// A person walks straight through the spot where the robot stands at its goal, in a 2.5 m corridor, and does not
+// give way. Returns the smallest robot-person gap [m]. `config` decides whether the robot may yield.
+double RunStandingEncounter(const DwaConfig& config, double person_y, double person_vx) {
+  const double kRobot = 0.18, kPerson = 0.22;
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.origin_x = -2.0;
+  g.origin_y = -1.5;
+  g.width = 80;
+  g.height = 60;
+  const std::vector<Segment> walls = {{-9.0, 1.25, 9.0, 1.25}, {-9.0, -1.25, 9.0, -1.25}};
+  const std::vector<Point2> plan = {{0.0, 0.0}};
+  DwaPlanner dwa(config);
+  MovingObstacleTracker tracker;
+  Pose2 robot{0.0, 0.0, 0.0};
+  Velocity vel;
+  InflationConfig inflation;
+  double min_gap = std::numeric_limits<double>::infinity();
+  const double x0 = person_vx < 0.0 ? 5.0 : -5.0;
+  for (int k = 0; k < 150; ++k) {
+    const double t = 0.1 * k;
+    const Circle person{x0 + person_vx * t, person_y, kPerson};
+    const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
+    CostGrid grid;
+    grid.Reset(g, kFree);
+    for (int mx = 0; mx < g.width; ++mx) {
+      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+    for (const Point2& p : scan) {
+      int mx, my;
+      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+    Inflate(inflation, &grid);
+    tracker.Update(t, {robot.x, robot.y}, scan);
+    dwa.SetMovers(tracker.Movers());
+    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    vel = r.ok ? r.cmd : Velocity();
+    for (int s = 0; s < 10; ++s) {
+      const double dt = 0.01, tt = t + s * dt;
+      // The simulator's people walk on through a standing robot; a moving robot is stopped at contact.
+      Pose2 next = robot;
+      next.x += vel.v * dt * std::cos(robot.yaw);
+      next.y += vel.v * dt * std::sin(robot.yaw);
+      next.yaw += vel.w * dt;
+      const double gap_next = std::hypot(next.x - (x0 + person_vx * tt), next.y - person_y) - kRobot - kPerson;
+      if (gap_next >= 0.0) robot = next;
+      min_gap = std::min(min_gap, std::hypot(robot.x - (x0 + person_vx * tt), robot.y - person_y) - kRobot - kPerson);
+    }
+  }
+  return min_gap;
+}
+
+TEST(MovingObstacleTracker, AtItsGoalTheRobotYieldsToAPersonWalkingIntoIt) {
+  DwaConfig yielding;
+  for (double person_y : {0.0, 0.25, -0.2}) {
+    for (double vx : {-0.9, 0.9}) {  // head-on, and from behind (partly in the 40 deg dead angle: not modelled)
+      EXPECT_GT(RunStandingEncounter(yielding, person_y, vx), 0.0) << "person at y " << person_y << " vx " << vx;
+    }
+  }
+}
+
+TEST(MovingObstacleTracker, WithoutYieldingTheStandingRobotIsWalkedInto) {
+  DwaConfig standing;
+  standing.evade_horizon = 0.0;  // no mover can reach the robot within 0 s: it never yields
+  int contacts = 0;
+  for (double person_y : {0.0, 0.25, -0.2}) contacts += RunStandingEncounter(standing, person_y, -0.9) < 0.01;
+  EXPECT_EQ(contacts, 3);
 }
 
 }  // namespace

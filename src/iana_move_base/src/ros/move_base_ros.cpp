@@ -59,6 +59,12 @@ DwaConfig ReadDwaConfig(ros::NodeHandle& pnh, double controller_frequency) {
   p.param("mover_horizon", c.mover_horizon, c.mover_horizon);
   p.param("mover_comfort", c.mover_comfort, c.mover_comfort);
   p.param("mover_scale", c.mover_scale, c.mover_scale);
+  p.param("evade_vel_x", c.evade_vel_x, c.evade_vel_x);
+  p.param("evade_horizon", c.evade_horizon, c.evade_horizon);
+  if (!(c.evade_vel_x >= 0.0)) {
+    ROS_WARN("DWAPlannerROS/evade_vel_x must be >= 0 (a speed); using 0 (no reversing)");
+    c.evade_vel_x = 0.0;
+  }
   if (c.min_vel_x < 0.0) {
     ROS_WARN("DWAPlannerROS/min_vel_x < 0: reversing is blind for IANA's sensors; clamping to 0");
     c.min_vel_x = 0.0;
@@ -118,6 +124,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     mp.param("history", mc.history, mc.history);
     mp.param("min_speed", mc.min_speed, mc.min_speed);
     mp.param("max_missing", mc.max_missing, mc.max_missing);
+    mp.param("max_coast", mc.max_coast, mc.max_coast);
     mp.param("min_radius", mc.min_radius, mc.min_radius);
     mp.param("wait_timeout", params_.mover_wait_timeout, params_.mover_wait_timeout);
     tracker_ = MovingObstacleTracker(mc);
@@ -514,6 +521,14 @@ void MoveBaseRos::ControlCycle(const ros::TimerEvent&) {
   if (r.ok) {
     PublishVelocity(r.cmd.v, r.cmd.w);
     last_valid_control_ = now;
+    if (r.yielding) {
+      // Stepping out of a walking person's way is neither failure nor oscillation.
+      last_oscillation_reset_ = now;
+      if (waiting_for_movers_since_.isZero()) {
+        waiting_for_movers_since_ = now;
+        ROS_INFO("move_base: yielding to a moving obstacle (%.2f m/s, %.2f rad/s)", r.cmd.v, r.cmd.w);
+      }
+    }
     if (local_plan_pub_.getNumSubscribers() > 0) {
       nav_msgs::Path lp;
       lp.header.stamp = now;

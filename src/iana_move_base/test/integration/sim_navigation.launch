@@ -1,4 +1,4 @@
-<!-- Simulator + robot model + ground-truth map as `map` with map->odom from the true pose (SLAM stand-in) + move_base.
+<!-- Simulator + robot model + a map with map->odom (the ground truth as SLAM stand-in, or IANA's SLAM) + move_base.
      For the rostest and the benchmark only. -->
 <launch>
   <arg name="world" default="test_room_obstacles"/>
@@ -6,7 +6,8 @@
   <arg name="seed" default="0"/>
   <arg name="connectivity" default="8"/>
   <arg name="config_dir" default="$(find iana_move_base)/config"/>
-  <arg name="localization" default="perfect" doc="perfect: map->odom from the true pose; odometry: identity map->odom (odometry drift included)"/>
+  <arg name="localization" default="perfect" doc="perfect: ground-truth map, map->odom from the true pose; odometry: ground-truth map, identity map->odom (odometry drift included); slam: IANA's SLAM mapping live (its map and map->odom); slam_map: IANA's SLAM localizing on slam_map_file"/>
+  <arg name="slam_map_file" default="" doc="map YAML saved by iana_slam_cpp's map_saver_node (localization:=slam_map)"/>
   <arg name="thesis" default="false" doc="true: the thesis' configuration (4-connected A*, inflation 0.25 m / 10, turtlebot radius and tolerances)"/>
   <include file="$(find iana_sim)/launch/simulator.launch">
     <arg name="world" value="$(arg world)"/>
@@ -15,9 +16,18 @@
     <arg name="cameras" value="false"/>
   </include>
   <include file="$(find iana_description)/launch/robot_description.launch"/>
-  <node pkg="iana_move_base" type="ground_truth_as_map.py" name="ground_truth_as_map">
+  <node pkg="iana_move_base" type="ground_truth_as_map.py" name="ground_truth_as_map"
+        if="$(eval localization in ('perfect', 'odometry'))">
     <param name="localization" value="$(arg localization)"/>
   </node>
+  <include file="$(find iana_slam_cpp)/launch/slam.launch" if="$(eval localization == 'slam')">
+    <arg name="use_sim_time" value="true"/>
+  </include>
+  <include file="$(find iana_slam_cpp)/launch/slam.launch" if="$(eval localization == 'slam_map')">
+    <arg name="use_sim_time" value="true"/>
+    <arg name="mode" value="localization"/>
+    <arg name="map_file" value="$(arg slam_map_file)"/>
+  </include>
   <include file="$(find iana_move_base)/launch/move_base.launch">
     <arg name="connectivity" value="$(arg connectivity)" unless="$(arg thesis)"/>
     <arg name="connectivity" value="4" if="$(arg thesis)"/>

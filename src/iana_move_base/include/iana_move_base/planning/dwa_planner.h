@@ -50,6 +50,12 @@ struct DwaConfig {
   double mover_horizon = 4.0;      // [s]
   double mover_comfort = 0.6;      // [m]
   double mover_scale = 200.0;      // [1/m]
+  // Yielding. The people do not give way, so a robot standing in a lane is walked into. When a mover's predicted
+  // disc reaches the standing robot's within evade_horizon and no scored arc keeps clear of it (or the robot is
+  // at its goal), the robot takes the collision-free motion whose arc, held at its end, keeps the largest gap to
+  // every mover over evade_horizon, reversing at up to evade_vel_x only here (the lidar is blind behind).
+  double evade_vel_x = 0.15;       // [m/s] 0: no reversing
+  double evade_horizon = 3.0;      // [s]
 };
 
 struct Velocity {
@@ -66,6 +72,8 @@ struct DwaResult {
   // No arc was left only because of predicted moving obstacles: the caller stops and waits for them to pass
   // rather than running recoveries (a rotate recovery would turn the robot in a walking person's way).
   bool blocked_by_movers = false;
+  // The command steps out of a mover's predicted path (see DwaConfig::evade_*); blocked_by_movers is set too.
+  bool yielding = false;
   int evaluated = 0;
   int collision_free = 0;
   std::vector<Pose2> best_trajectory;
@@ -80,13 +88,20 @@ class DwaPlanner {
   // Forward-simulates (v, w) from `pose` for sim_time; false if any pose lands on a cell >= kInscribed
   // or outside the costmap. max_cost gets the highest cell cost met.
   bool Simulate(const CostGrid& costmap, const Pose2& pose, const Velocity& vel, std::vector<Pose2>* traj,
-                int* max_cost) const;
+                int* max_cost) const {
+    return SimulateFor(config_.sim_time, costmap, pose, vel, traj, max_cost);
+  }
+  bool SimulateFor(double duration, const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
+                   std::vector<Pose2>* traj, int* max_cost) const;
   // Moving obstacles in the costmap's frame for the next ComputeVelocity calls (empty: none).
   void SetMovers(const std::vector<MovingObstacle>& movers) { movers_ = movers; }
   // Smallest gap [m] between the robot's disc at the end of `traj` (poses sim_time / (size - 1) apart) and the
   // movers' lanes; +inf without movers. `*rejected`: along `traj` the robot comes within mover_clearance of a
   // mover's predicted disc (or, if it already was at the start, closer than it was).
   double MoverGap(const std::vector<Pose2>& traj, bool* rejected) const;
+  // Smallest gap [m] between the robot's disc and any mover's predicted disc over [0, horizon], the robot following
+  // `traj` (poses `duration` / (size - 1) apart) and then standing at its end; +inf without movers.
+  double PredictedGap(const std::vector<Pose2>& traj, double duration, double horizon) const;
   // Forgets the latched "goal position reached" state (new goal).
   void Reset() { xy_reached_ = false; }
   const DwaConfig& config() const { return config_; }
@@ -99,6 +114,11 @@ class DwaPlanner {
  private:
   // Goal distance [m] of point (x, y): around obstacles, or straight when close to the target.
   double GoalDistance(const CostGrid& costmap, const Point2& target, double x, double y) const;
+  // Fills `result` with a yielding command and returns true if a mover threatens the robot standing at `pose`
+  // and some motion keeps a larger gap to the movers than standing (and than `gap_to_beat`); ties go to the
+  // motion closest to `preferred`.
+  bool Yield(const CostGrid& costmap, const Pose2& pose, const Velocity& current, double gap_to_beat,
+             const Velocity& preferred, DwaResult* result) const;
 
   DwaConfig config_;
   std::vector<MovingObstacle> movers_;

@@ -30,6 +30,10 @@ struct MovingObstacleConfig {
   int min_observations = 3;             // before a track's velocity counts
   double min_speed = 0.3;               // [m/s] slower tracks count as static (the costmap has them)
   double max_missing = 0.5;             // [s] a track not seen for longer is dropped
+  // [s] a mover not seen for longer than max_missing is still predicted (coasted) this long while the scan
+  // cannot see where it should be: no echo in that direction (the lidar's dead angle behind the robot) or a
+  // nearer echo (occlusion). A person overtaking the robot walks into the dead angle and was forgotten there.
+  double max_coast = 2.0;
   double min_radius = 0.2;              // [m] a person seen from one side shows only part of the body
 };
 
@@ -57,6 +61,10 @@ class MovingObstacleTracker {
     double x, y, extent;
   };
   std::vector<Cluster> Clusters(const Point2& sensor, const std::vector<Point2>& points) const;
+  // True if an echo in `points` lies beyond the disc (x, y, radius) in its direction from `sensor`: the beam
+  // passed where the track is predicted, so it is not there.
+  static bool SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y, double radius);
+  bool IsMover(const Track& track) const;
   static void FitVelocity(Track* track);
 
   MovingObstacleConfig config_;
