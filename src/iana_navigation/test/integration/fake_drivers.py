@@ -57,6 +57,13 @@ class FakeDrivers:
         with self.lock:
             self.active -= 1
 
+    def _end(self, setter, *args):
+        """Leave, then report the terminal state: a real driver has stopped before its client learns the
+        goal ended, so the next driver may start at once. (Leaving after the report let iana_navigation start
+        the next fake before this one had counted itself out: a false 'two drivers active' under CI load.)"""
+        self._leave()
+        setter(*args)
+
     def _run(self, server, seconds=None, feedback=None):
         """Wait until preempted (True) or seconds passed (False); a short stop delay like a braking base."""
         end = rospy.Time.now() + rospy.Duration(seconds) if seconds else None
@@ -74,42 +81,34 @@ class FakeDrivers:
     def move_base(self, goal):
         s = self.servers["move_base"]
         self._enter("move_base")
-        try:
-            if goal.target_pose.pose.position.x < 0:
-                s.set_aborted(MoveBaseResult(), "goal unreachable in the map: no collision-free path to the goal")
-                return
-            fb = MoveBaseFeedback(base_position=goal.target_pose)
-            if self._run(s, 1.0, fb):
-                s.set_preempted(MoveBaseResult(), "goal cancelled")
-            else:
-                s.set_succeeded(MoveBaseResult(), "goal reached")
-        finally:
-            self._leave()
+        if goal.target_pose.pose.position.x < 0:
+            self._end(s.set_aborted, MoveBaseResult(), "goal unreachable in the map: no collision-free path to the goal")
+            return
+        fb = MoveBaseFeedback(base_position=goal.target_pose)
+        if self._run(s, 1.0, fb):
+            self._end(s.set_preempted, MoveBaseResult(), "goal cancelled")
+        else:
+            self._end(s.set_succeeded, MoveBaseResult(), "goal reached")
 
     def frontier(self, goal):
         s, R = self.servers["frontier"], msg.ExploreResult
         self._enter("frontier")
-        try:
-            allowance = goal.time_allowance.to_sec()
-            if self._run(s, allowance if allowance > 0 else None,
-                         msg.ExploreFeedback(frontiers_left=3, distance_traveled=1.5)):
-                s.set_preempted(R(error_code=R.PREEMPTED, distance_traveled=1.5), "cancelled")
-            else:
-                s.set_succeeded(R(error_code=R.NO_FRONTIERS_LEFT, distance_traveled=2.0), "exploration complete")
-        finally:
-            self._leave()
+        allowance = goal.time_allowance.to_sec()
+        if self._run(s, allowance if allowance > 0 else None,
+                     msg.ExploreFeedback(frontiers_left=3, distance_traveled=1.5)):
+            self._end(s.set_preempted, R(error_code=R.PREEMPTED, distance_traveled=1.5), "cancelled")
+        else:
+            self._end(s.set_succeeded, R(error_code=R.NO_FRONTIERS_LEFT, distance_traveled=2.0),
+                      "exploration complete")
 
     def random(self, goal):
         s, R = self.servers["random"], msg.ExploreRandomResult
         self._enter("random")
-        try:
-            allowance = goal.time_allowance.to_sec()
-            if self._run(s, allowance if allowance > 0 else None):
-                s.set_preempted(R(error_code=R.PREEMPTED, distance_traveled=0.5), "cancelled")
-            else:
-                s.set_succeeded(R(error_code=R.TIMEOUT, distance_traveled=1.0), "time allowance used up")
-        finally:
-            self._leave()
+        allowance = goal.time_allowance.to_sec()
+        if self._run(s, allowance if allowance > 0 else None):
+            self._end(s.set_preempted, R(error_code=R.PREEMPTED, distance_traveled=0.5), "cancelled")
+        else:
+            self._end(s.set_succeeded, R(error_code=R.TIMEOUT, distance_traveled=1.0), "time allowance used up")
 
 
 if __name__ == "__main__":
