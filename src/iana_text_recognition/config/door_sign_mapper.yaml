@@ -18,6 +18,9 @@ fusion:
   association_radius: 0.6      # m; sightings closer to a sign are that sign (doors are >= 0.9 m apart)
   min_sightings: 2             # readings before a sign becomes labels (one misreading is not a label)
   min_line_support: 0.5        # share of a sign's sightings a name line needs to be kept
+  max_line_distance: 2.5       # m camera to sign; farther sightings vote with their room number only (lines come out as
+                               #   words or garbage from 3 m on the rendered imvs_office frames, exact up to 2 m)
+  max_line_view_angle_deg: 30.0  # deg off the sign's normal; same reason (exact at 20 deg, lost at 40 deg)
 odom_frame: odom               # REP 105; map -> odom is SLAM's correction, watched for loop-closure jumps
 base_frame: base_footprint     # odometry travel (odom -> base_footprint) tells how much a jump moves each sign
 correction_rate_hz: 5.0        # Hz; samples of map -> odom (slam_node publishes it at 30 Hz); 0 = never re-place signs

@@ -197,3 +197,31 @@ def test_sightings_without_name_lines_do_not_vote_against_them_and_fragments_are
     assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].name_lines(0.5) == list(lines)
     del data['signs'][0]['line_sightings']
     assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].line_sightings == sign.sightings
+
+
+def test_name_lines_from_far_or_oblique_sightings_do_not_vote_their_room_number_does():
+    from dataclasses import replace
+    signs = DoorSignMap(FusionConfig(max_line_distance=2.5, max_line_view_angle_deg=30.0))
+    lines = ('Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Dr. Käthi Bösch')
+    # Passed four times while exploring, 3-4 m away or 40-60 deg off: the lines come out as words or garbage.
+    for distance, angle in ((3.5, 0.2), (3.0, 0.7), (2.0, 0.8), (4.0, 1.0)):
+        signs.add(replace(sighting(4.0, 3.95, lines=('Dr.', 'Käthi Bōsch', 'nzbt firméée')),
+                          view_distance=distance, view_angle=-angle))
+    sign = signs.signs[0]
+    assert sign.sightings == 4 and sign.line_sightings == 0 and sign.room_number == '5.2C'
+    assert sign.name_lines(0.5) == []
+    # Read twice from the viewpoint, 1.6 m and 10 deg off: both readings count, the afar ones do not outvote them.
+    for _ in range(2):
+        signs.add(replace(sighting(4.0, 3.95, lines=lines), view_distance=1.6, view_angle=math.radians(10.0)))
+    assert sign.line_sightings == 2 and sign.name_lines(0.5) == list(lines)
+
+
+def test_view_angle_is_measured_from_the_sign_normal():
+    from iana_text_recognition.door_sign_geometry import view_angle
+    grid = corridor()
+    camera = np.array([3.0, 2.0, 0.55])
+    ray = (np.array([4.0, 4.0, 1.5]) - camera) / np.linalg.norm(np.array([4.0, 4.0, 1.5]) - camera)
+    placement = place_sign(grid, camera, ray, GeometryConfig())
+    # The sign faces -y; the camera is 1 m to the side and 2 m out: atan(1/2) = 26.6 deg off the normal.
+    assert math.degrees(view_angle(placement, 3.0, 2.0)) == pytest.approx(26.6, abs=2.0)
+    assert view_angle(placement, placement.x, 2.0) == pytest.approx(0.0, abs=0.03)

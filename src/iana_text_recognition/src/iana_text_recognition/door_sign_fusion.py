@@ -1,5 +1,6 @@
 """Fusing repeated sightings of door signs into one sign each, and turning signs into map labels (ROS-free)."""
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
@@ -28,6 +29,8 @@ class Sighting:
     confidence: float              # 0..1
     stamp: float = 0.0             # s
     travel: float = 0.0            # m of odometry travel when it was seen (map_correction)
+    view_distance: float = 0.0     # m, camera to sign along the floor (0: unknown, trusted)
+    view_angle: float = 0.0        # rad between the sign's normal and the direction to the camera
 
 
 @dataclass(frozen=True)
@@ -35,6 +38,11 @@ class FusionConfig:
     association_radius: float = 0.6  # m; sightings closer than this to a sign are that sign (doors are >= 0.9 m apart)
     min_sightings: int = 2           # a sign becomes a label after this many readings (one misreading is not a label)
     min_line_support: float = 0.5    # a name line must be in this share of the sign's sightings
+    # Name lines of a sighting from farther or more obliquely than this do not vote (its room number does): on
+    # rendered imvs_office frames lines read exactly from <= 2 m and <= 20 deg, as words or garbage from 3 m or
+    # 40 deg, and such votes outnumbered the good ones of a sign passed many times while exploring.
+    max_line_distance: float = 2.5   # m, camera to sign along the floor
+    max_line_view_angle_deg: float = 30.0
 
 
 @dataclass
@@ -144,6 +152,9 @@ class DoorSignMap:
             best = FusedSign(id=self._next_id)
             self._next_id += 1
             self.signs.append(best)
+        if sighting.name_lines and (sighting.view_distance > self.config.max_line_distance or
+                                    abs(sighting.view_angle) > math.radians(self.config.max_line_view_angle_deg)):
+            sighting = dataclasses.replace(sighting, name_lines=())
         best.add(sighting)
         node = self.graph.nearest_in_time(sighting.stamp) if self.graph is not None else None
         if node is not None:

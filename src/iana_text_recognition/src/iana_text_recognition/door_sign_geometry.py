@@ -84,6 +84,12 @@ class SignPlacement:
     distance: float      # m, camera to sign along the floor
 
 
+def view_angle(placement: SignPlacement, camera_x: float, camera_y: float) -> float:
+    """rad between the sign's outward normal and the floor direction from the sign to the camera (0: head-on)."""
+    toward = math.atan2(camera_y - placement.y, camera_x - placement.x)
+    return abs(_wrap(toward - placement.yaw))
+
+
 def cast_to_wall(grid: GridMap, origin_xy: Tuple[float, float], direction_xy: Tuple[float, float],
                  config: GeometryConfig) -> Optional[Tuple[float, float, float]]:
     """Marches along a floor ray; returns (x, y, distance) of the first wall cell's near face, or None."""

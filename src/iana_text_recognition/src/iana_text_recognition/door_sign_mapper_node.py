@@ -21,7 +21,7 @@ from iana_msgs.msg import DoorSign, MapLabel, MapLabels, PoseGraphNodes, TextsIn
 from . import label_store
 from .door_sign_fusion import DoorSignMap, FusionConfig, Sighting, group_texts
 from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, place_sign, quaternion_to_matrix,
-                                 yaw_to_quaternion)
+                                 view_angle, yaw_to_quaternion)
 from .graph_anchoring import GraphNode, PoseGraphNodes as GraphNodes
 from .map_correction import CorrectionConfig, CorrectionTracker
 from .sign_viewpoints import ViewpointConfig, find_viewpoints, pending
@@ -266,7 +266,8 @@ class DoorSignMapperNode:
             with self.lock:
                 sighting = Sighting(room, tuple(lines), placement.x, placement.y, placement.z, placement.yaw,
                                     placement.approach_x, placement.approach_y, placement.approach_yaw, confidence,
-                                    message.header.stamp.to_sec(), self.tracker.travel)
+                                    message.header.stamp.to_sec(), self.tracker.travel, placement.distance,
+                                    view_angle(placement, position[0], position[1]))
                 changed.append(self.signs.add(sighting))
         if changed:
             self.after_change(changed)
