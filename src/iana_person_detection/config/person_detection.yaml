@@ -12,10 +12,10 @@ start_y: 0                      # px
 end_y: 300                      # px
 face_band: true                 # full detection only above the lowest row where a face of interest can appear at the
                                 # head's current tilt (joint_states); the whole ROI while no recent tilt is known.
-                                # Same recall, ~58 % of the CPU at tilt 0 (benchmark_face_band.py, docs/benchmarks.md)
+                                # Same recall, 47 % of the CPU at tilt 0, 81 % at -0.3 rad (benchmark_face_band.py, docs/benchmarks.md)
 tilt_joint: tilt_joint          # joint in joint_states that tilts the wide camera (URDF; > 0 looks down)
 tilt_window_sec: 0.3            # s; the most upward tilt within this of the image stamp is used (the head may move)
-joint_state_timeout_sec: 1.0    # s; an older tilt is not trusted (whole ROI searched)
+joint_state_timeout_sec: 1.0    # s; without a tilt sample this close to the image stamp the whole ROI is searched
 camera_height: 0.67             # m; wide camera above the floor (URDF: base 0.0102 + 0.58 + 0.03 + 0.03 + 0.02)
 camera_hfov: 1.9199             # rad (110 deg) across the image, equidistant fisheye (thesis §3.2.1, iana_sim)
 camera_vfov: 0.9425             # rad (54 deg)

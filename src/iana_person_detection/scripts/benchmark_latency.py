@@ -43,6 +43,9 @@ VARIANTS = [
     ("default: 2 frames, tracked ROI (full every 3rd), 1 embedding per frame", 0.5, 1, -1, 3, {}),
     ("session-3 default: 3 frames, early at 2, all faces embedded", 0.5, 1, -1, 3,
      dict(min_track_frames=3, max_embeddings_per_frame=0)),
+    # The node's face band cuts the full detection at a row; at tilt -0.15 rad it is 452 (face_band.py),
+    # which keeps every face of this scene (photos at y 60-450).
+    ("default + face band at tilt -0.15 rad (full detection y < 452)", 0.5, 1, 452, 3, {}),
     ("early + tracked ROI + band y < 480", 0.5, 1, 480, 3, {}),
     ("early + tracked ROI + scale 0.4", 0.4, 1, -1, 3, {}),
     ("early + tracked ROI, unknown at 3 >= 0.60 (round-1 default)", 0.5, 1, -1, 3,

@@ -29,7 +29,8 @@ import rospy
 from iana_msgs.msg import (FaceBoundingBoxes, FaceVector, KnownPersonEntered, KnownPersonLeft,
                            UnknownPersonEntered, UnknownPersonLeft)
 from iana_msgs.srv import AddPerson
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import Image, JointState
+from std_msgs.msg import Header
 
 try:
     from xmlrpc.client import ServerProxy
@@ -138,6 +139,9 @@ def main():
     parser.add_argument("--seed", type=int, default=5)
     parser.add_argument("--node", default="/person_detection")
     parser.add_argument("--hold", type=float, default=2.0, help="s a known face stays after its event")
+    parser.add_argument("--tilt", type=float, default=None,
+                        help="rad; publish joint_states with this tilt_joint at 20 Hz (the node's face band; "
+                             "-0.15 keeps every face of these scenes, photos at y 60-450)")
     args = parser.parse_args(rospy.myargv()[1:])
     rospy.init_node("benchmark_node_latency")
     by_person, known, unknown, rng = split_gallery(args.lfw, args.seed)
@@ -167,6 +171,13 @@ def main():
     while pub.get_num_connections() == 0 and not rospy.is_shutdown():
         time.sleep(0.1)
     pid = node_pid(args.node)
+    if args.tilt is not None:
+        joints = rospy.Publisher("joint_states", JointState, queue_size=5)
+
+        def publish_tilt(_event):
+            joints.publish(JointState(header=Header(stamp=rospy.Time.now()), name=["pan_joint", "tilt_joint"],
+                                      position=[0.0, args.tilt]))
+        rospy.Timer(rospy.Duration(0.05), publish_tilt)
     camera.start()
     time.sleep(7.0)   # > gallery_refresh_period_sec (5 s): the enrolled people are loaded
     print("load average before: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))

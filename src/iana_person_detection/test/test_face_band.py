@@ -76,6 +76,11 @@ def test_tilt_history_takes_the_most_upward_tilt_near_the_image_and_forgets_stal
     assert tilts.tilt_for(5.0) == -0.20
     assert tilts.tilt_for(5.19) == -0.20 and tilts.tilt_for(5.25) == -0.20
     assert tilts.tilt_for(6.5) is None                # newest sample 1.6 s older than the image
+    assert tilts.tilt_for(5.5) == -0.20               # none within 0.3 s: the nearest (0.6 s) one
+    # A late image (stamped before newer samples) gets the tilt of its own time, not the newest one.
+    for k in range(20):
+        tilts.add(6.0 + 0.05 * k, ["tilt_joint"], [0.3])
+    assert tilts.tilt_for(4.85) == -0.20 and tilts.tilt_for(6.5) == 0.3
 
 
 def test_full_detection_searches_only_above_the_band_row():

@@ -105,8 +105,13 @@ class TiltHistory:
                 self._samples.append((stamp, float(position)))
 
     def tilt_for(self, image_stamp: float):
-        """Most upward (smallest) tilt within window of image_stamp; None if no sample that recent."""
-        if not self._samples or abs(image_stamp - self._samples[-1][0]) > self.timeout:
-            return None
+        """Most upward (smallest) tilt within window of image_stamp, else the sample nearest to it if
+        within timeout, else None. Images that arrive late (a loaded machine) still find the tilt of
+        their exposure time among the kept samples."""
         near = [t for stamp, t in self._samples if abs(stamp - image_stamp) <= self.window]
-        return min(near) if near else self._samples[-1][1]
+        if near:
+            return min(near)
+        if not self._samples:
+            return None
+        stamp, tilt = min(self._samples, key=lambda sample: abs(sample[0] - image_stamp))
+        return tilt if abs(stamp - image_stamp) <= self.timeout else None
