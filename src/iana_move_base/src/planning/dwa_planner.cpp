@@ -349,8 +349,10 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
     }
   }
   if (!std::isfinite(best_score)) {
+    // Also when the costmap alone blocks every arc: a person's own echoes can (thinner inflation, a robot still
+    // moving: imvs_office with the thesis' configuration, walked into while stopped "for an obstacle ahead").
     const double no_gap = -std::numeric_limits<double>::infinity();
-    if (blocked_by_movers > 0 && Yield(costmap, pose, current, no_gap, Velocity(), &result)) {
+    if (Yield(costmap, pose, current, no_gap, Velocity(), &result)) {
       return result;
     }
     result.blocked_by_movers = blocked_by_movers > 0;

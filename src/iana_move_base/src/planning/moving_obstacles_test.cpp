@@ -274,6 +274,40 @@ TEST(MovingObstacleTracker, AtItsGoalTheRobotYieldsToAPersonWalkingIntoIt) {
   }
 }
 
+TEST(MovingObstacleTracker, YieldsWhenThePersonsOwnEchoesBlockEveryArc) {
+  // The robot drives at 0.4 m/s; a person front-right walks across its front towards its side (the thesis
+  // configuration's imvs_office contact); her echoes in the costmap leave no collision-free arc in the dynamic
+  // window (no in-place turn at this speed).
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.origin_x = -2.0;
+  g.origin_y = -2.0;
+  g.width = 80;
+  g.height = 80;
+  CostGrid grid;
+  grid.Reset(g, kFree);
+  const double px = 0.5, py = -0.3;
+  for (int mx = 0; mx < g.width; ++mx) {
+    for (int my = 0; my < g.height; ++my) {
+      double x, y;
+      g.MapToWorld(mx, my, &x, &y);
+      if (std::hypot(x - px, y - py) < 0.22) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+  }
+  InflationConfig inflation;
+  Inflate(inflation, &grid);
+  const std::vector<Point2> plan = {{0.0, 0.0}, {3.0, 0.0}};
+  DwaPlanner dwa{DwaConfig()};
+  const DwaResult blind = dwa.ComputeVelocity(grid, {0.0, 0.0, 0.0}, {0.4, 0.0}, plan, 0.0);
+  ASSERT_FALSE(blind.ok) << "the scene must block every arc";
+  dwa.SetMovers({{px, py, -0.7, 0.0, 0.22}});
+  const DwaResult r = dwa.ComputeVelocity(grid, {0.0, 0.0, 0.0}, {0.4, 0.0}, plan, 0.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.yielding);
+  EXPECT_GT(r.cmd.w, 0.0);  // away from her (she is on the right)
+  EXPECT_GT(dwa.PredictedGap(r.best_trajectory, 3.0, 3.0), dwa.PredictedGap({{0.0, 0.0, 0.0}}, 0.0, 3.0));
+}
+
 TEST(MovingObstacleTracker, WithoutYieldingTheStandingRobotIsWalkedInto) {
   DwaConfig standing;
   standing.evade_horizon = 0.0;  // no mover can reach the robot within 0 s: it never yields
