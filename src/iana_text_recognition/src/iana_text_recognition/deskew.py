@@ -23,16 +23,23 @@ def estimate_skew_deg(binary: np.ndarray) -> float:
     return -float(angle)
 
 
-def rotate(image: np.ndarray, angle_deg: float, border_value: int = 255) -> np.ndarray:
-    """Rotates by angle_deg counter-clockwise about the centre; the canvas grows so no corner is cut off."""
-    if abs(angle_deg) < 1e-3:
-        return image
-    height, width = image.shape[:2]
+def grown_rotation(width: int, height: int, angle_deg: float):
+    """The 2x3 affine matrix rotating a width x height image by angle_deg counter-clockwise about its centre,
+    shifted so the grown canvas (also returned, as (width, height)) holds every corner."""
     matrix = cv2.getRotationMatrix2D((width / 2.0, height / 2.0), angle_deg, 1.0)
     cos, sin = abs(matrix[0, 0]), abs(matrix[0, 1])
     out_width, out_height = int(np.ceil(width * cos + height * sin)), int(np.ceil(width * sin + height * cos))
     matrix[0, 2] += (out_width - width) / 2.0
     matrix[1, 2] += (out_height - height) / 2.0
+    return matrix, (out_width, out_height)
+
+
+def rotate(image: np.ndarray, angle_deg: float, border_value: int = 255) -> np.ndarray:
+    """Rotates by angle_deg counter-clockwise about the centre; the canvas grows so no corner is cut off."""
+    if abs(angle_deg) < 1e-3:
+        return image
+    height, width = image.shape[:2]
+    matrix, (out_width, out_height) = grown_rotation(width, height, angle_deg)
     border = (border_value,) * (1 if image.ndim == 2 else image.shape[2])
     return cv2.warpAffine(image, matrix, (out_width, out_height), flags=cv2.INTER_LINEAR,
                           borderMode=cv2.BORDER_CONSTANT, borderValue=border)

@@ -9,7 +9,7 @@ from typing import List, Optional, Sequence, Tuple
 import cv2
 import numpy as np
 
-from .deskew import deskew
+from .deskew import deskew, grown_rotation
 from .detection_config import NAME_DETECTION_DEFAULTS, NUMBER_DETECTION_DEFAULTS, DetectorConfig
 from .illumination import binarize_text, flatten_illumination, to_gray
 from .lexicon import Lexicon, RoomNumberGrammar
@@ -292,11 +292,7 @@ def level_image(image: np.ndarray, slant_deg: float) -> Tuple[np.ndarray, np.nda
     the border repeats the edge pixels (a constant border would draw an edge the detectors find). Returns the
     levelled image and the 2x3 affine matrix from image to levelled px."""
     height, width = image.shape[:2]
-    matrix = cv2.getRotationMatrix2D((width / 2.0, height / 2.0), slant_deg, 1.0)
-    cos, sin = abs(matrix[0, 0]), abs(matrix[0, 1])
-    out_width, out_height = int(np.ceil(width * cos + height * sin)), int(np.ceil(width * sin + height * cos))
-    matrix[0, 2] += (out_width - width) / 2.0
-    matrix[1, 2] += (out_height - height) / 2.0
+    matrix, (out_width, out_height) = grown_rotation(width, height, slant_deg)
     levelled = cv2.warpAffine(image, matrix, (out_width, out_height), flags=cv2.INTER_LINEAR,
                               borderMode=cv2.BORDER_REPLICATE)
     return levelled, matrix
