@@ -21,6 +21,9 @@ fusion:
   max_line_distance: 2.5       # m camera to sign; farther sightings vote with their room number only (lines come out as
                                #   words or garbage from 3 m on the rendered imvs_office frames, exact up to 2 m)
   max_line_view_angle_deg: 30.0  # deg off the sign's normal; same reason (exact at 20 deg, lost at 40 deg)
+  settled_line_reads: 2        # a sign's lines are settled when this many sightings within those limits read lines and
+                               #   each kept line was read alike this often; until then its own viewpoint is offered again
+                               #   (viewpoints/max_visits): one good view often reads a line partly or not at all
 odom_frame: odom               # REP 105; map -> odom is SLAM's correction, watched for loop-closure jumps
 base_frame: base_footprint     # odometry travel (odom -> base_footprint) tells how much a jump moves each sign
 correction_rate_hz: 5.0        # Hz; samples of map -> odom (slam_node publishes it at 30 Hz); 0 = never re-place signs
@@ -44,7 +47,8 @@ viewpoints:
   corridor_probe: 8.0          # m; free run measured along the wall on each side: the longer one is the corridor
   both_sides: false            # true: also the room side of each door
   done_radius: 0.5             # m; viewpoints this close to a visited one, or aiming this close to a read sign, are dropped
-  max_visits: 2                # visits of a viewpoint whose sign was seen but is not complete (read once: a misreading or one
-                               #   frame in the dwell time is no label); 1 = never again. Each retry costs a detour of ~10-40 s
+  max_visits: 3                # visits of a viewpoint whose sign is not settled (read once: a misreading or one frame in the
+                               #   dwell time is no label; lines read once or partly); 1 = never again; the controller reads a
+                               #   viewpoint at most sign_max_reads (3) times. Each retry costs a detour of ~10-40 s
   retry_after_sec: 10.0        # s after a visit before it is offered again: the controller re-reads a viewpoint only after it
                                #   has left the list, and the exploration gets on meanwhile

@@ -225,3 +225,35 @@ def test_view_angle_is_measured_from_the_sign_normal():
     # The sign faces -y; the camera is 1 m to the side and 2 m out: atan(1/2) = 26.6 deg off the normal.
     assert math.degrees(view_angle(placement, 3.0, 2.0)) == pytest.approx(26.6, abs=2.0)
     assert view_angle(placement, placement.x, 2.0) == pytest.approx(0.0, abs=0.03)
+
+
+def test_name_lines_settle_after_enough_good_views_read_them_alike():
+    from dataclasses import replace
+    signs = DoorSignMap(FusionConfig(settled_line_reads=2))
+    lines = ('Hochschule für Technik FHNW', 'Institut für Mobile und Verteilte Systeme', 'Sekretariat')
+
+    def near(read):
+        return replace(sighting(4.0, 3.95, room='5.2A', lines=read), view_distance=1.5, view_angle=0.1)
+
+    # Passed at a slant three times: confirmed and labelled by its room number, but no line: not settled.
+    for _ in range(3):
+        signs.add(replace(sighting(4.0, 3.95, room='5.2A', lines=('Sekret',)), view_distance=3.5, view_angle=0.9))
+    sign = signs.signs[0]
+    assert signs.is_settled(sign) is False and signs.is_complete(sign) is False
+    # One good view that read the last row only (run 4's 5.2A): complete, so the other jamb's viewpoint goes,
+    # but one read is not settled.
+    signs.add(near(('Sekretariat',)))
+    assert sign.name_lines(0.5) == ['Sekretariat'] and signs.is_complete(sign) and not signs.is_settled(sign)
+    # A second good view reads all three: every line is kept (2 line readings, 50 %), but two were read once.
+    signs.add(near(lines))
+    assert sign.name_lines(0.5) == list(lines) and not signs.is_settled(sign)
+    # A third read alike settles them.
+    signs.add(near(lines))
+    assert signs.is_settled(sign)
+    assert sign.lines_settled(0.5, 3) is False  # 'Hochschule...' read twice only
+    # A room number alone never settles a sign; nor does a single sighting with settled_line_reads 1.
+    one = DoorSignMap(FusionConfig(settled_line_reads=1))
+    one.add(near(lines))
+    assert not one.is_settled(one.signs[0])  # min_sightings 2
+    one.add(near(lines))
+    assert one.is_settled(one.signs[0])

@@ -146,8 +146,33 @@ def test_a_visited_viewpoint_of_a_sign_seen_but_not_complete_comes_back_for_a_re
     assert v not in pending(found, visit, [], config, 200.0, [(sign[0], sign[1], v.yaw)])
     far = (v.target_x + 1.5, v.target_y + 1.5, sign[2])
     assert v not in pending(found, visit, [], config, 200.0, [far])
-    # A complete sign there drops it whatever the unfinished list says.
-    assert v not in pending(found, visit, [(sign[0], sign[1], sign[2], True)], config, 200.0, [sign])
+    # A complete sign there that is settled (not in the unfinished list) drops it; an unsettled one (lines read
+    # once, or partly) does not: its own viewpoint comes back like that of an unconfirmed sign.
+    assert v not in pending(found, visit, [(sign[0], sign[1], sign[2], True)], config, 200.0, [])
+    assert v in pending(found, visit, [(sign[0], sign[1], sign[2], True)], config, 200.0, [sign])
     # max_visits 1: the old behaviour, never again; reports without a time (x, y) count as old visits.
     assert v not in pending(found, visit, [], ViewpointConfig(max_visits=1), 200.0, [sign])
     assert v in pending(found, [(v.x, v.y)], [], config, 0.0, [sign])
+
+
+def test_a_complete_but_unsettled_sign_keeps_its_own_viewpoint_and_drops_the_other_jambs():
+    """Read while passing (room number and a line, at a slant): the viewpoint in front of it is still visited
+    (up to max_visits), the one at the door's other jamb is not (a door face carries one sign)."""
+    grid, _ = office()
+    config = ViewpointConfig(max_visits=3, retry_after_sec=10.0)
+    found = find_viewpoints(grid, config)
+    v = found[0]
+    other = min((w for w in found if w is not v and math.hypot(w.door_x - v.door_x, w.door_y - v.door_y) < 0.1),
+                key=lambda w: math.hypot(w.x - v.x, w.y - v.y))
+    sign = (v.target_x + 0.1, v.target_y, v.yaw + math.pi)
+    complete = [(sign[0], sign[1], sign[2], True)]
+    # Never visited: in front of the unsettled sign it stays, the other jamb goes; settled, both go.
+    left = pending(found, [], complete, config, 0.0, [sign])
+    assert v in left and other not in left
+    left = pending(found, [], complete, config, 0.0, [])
+    assert v not in left and other not in left
+    # Visited twice without settling: a third visit, 10 s after the last; then never again.
+    visits = [(v.x, v.y, 100.0), (v.x + 0.05, v.y, 150.0)]
+    assert v not in pending(found, visits, complete, config, 155.0, [sign])
+    assert v in pending(found, visits, complete, config, 160.0, [sign])
+    assert v not in pending(found, visits + [(v.x, v.y, 200.0)], complete, config, 300.0, [sign])

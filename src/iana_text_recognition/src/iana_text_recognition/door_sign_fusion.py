@@ -43,6 +43,11 @@ class FusionConfig:
     # 40 deg, and such votes outnumbered the good ones of a sign passed many times while exploring.
     max_line_distance: float = 2.5   # m, camera to sign along the floor
     max_line_view_angle_deg: float = 30.0
+    # A sign's name lines are settled once this many sightings from within the view limits read lines and each
+    # kept line was read identically this often. Until then its viewpoint is offered again (sign_viewpoints,
+    # max_visits): one good view often reads a line partly ('Sekretariat' alone, a name as 'Bösch'), and a
+    # sign passed at a slant keeps no good view at all (full-stack run 4: 5.2A 1/3, 5.2C 0/3 lines).
+    settled_line_reads: int = 2
 
 
 @dataclass
@@ -93,6 +98,12 @@ class FusedSign:
         kept = [line for line, count in self.line_counts.items() if count >= min_support * self.line_sightings]
         whole = [line for line in kept if not any(line != other and line in other for other in kept)]
         return sorted(whole, key=lambda line: (self.line_order[line], line))
+
+    def lines_settled(self, min_support: float, reads: int) -> bool:
+        """The name lines will not change with more good views: `reads` sightings (within the view limits)
+        read lines, and every kept line was read identically at least `reads` times."""
+        lines = self.name_lines(min_support)
+        return bool(lines) and self.line_sightings >= reads and all(self.line_counts[l] >= reads for l in lines)
 
     def add(self, s: Sighting) -> None:
         w = max(1e-3, s.confidence)
@@ -206,6 +217,15 @@ class DoorSignMap:
 
     def confirmed(self) -> List[FusedSign]:
         return [s for s in self.signs if s.sightings >= self.config.min_sightings]
+
+    def is_complete(self, sign: FusedSign) -> bool:
+        """Room number and some name line: enough to drop the other viewpoints of its door."""
+        return bool(sign.room_number and sign.name_lines(self.config.min_line_support))
+
+    def is_settled(self, sign: FusedSign) -> bool:
+        """Confirmed, with a room number and settled name lines: its own viewpoint need not be visited again."""
+        return (sign.sightings >= self.config.min_sightings and bool(sign.room_number) and
+                sign.lines_settled(self.config.min_line_support, self.config.settled_line_reads))
 
     def labels(self) -> List[Label]:
         labels = []

@@ -184,10 +184,9 @@ class DoorSignMapperNode:
         with self.lock:
             signs, unfinished = [], []
             for s in self.signs.signs:
-                complete = bool(s.room_number and s.name_lines(self.fusion.min_line_support))
                 if s.sightings >= self.fusion.min_sightings:
-                    signs.append((s.x, s.y, s.yaw, complete))
-                if not complete or s.sightings < self.fusion.min_sightings:
+                    signs.append((s.x, s.y, s.yaw, self.signs.is_complete(s)))
+                if not self.signs.is_settled(s):
                     unfinished.append((s.x, s.y, s.yaw))
             todo = pending(self.doors, self.visited, signs, self.viewpoint_config, rospy.get_time(), unfinished)
             frame = self.map_frame

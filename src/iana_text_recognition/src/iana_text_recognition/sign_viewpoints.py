@@ -38,7 +38,7 @@ class ViewpointConfig:
     corridor_probe: float = 8.0      # m; free run measured along the wall on each side to find the corridor
     both_sides: bool = False         # true: also the room side of each door (signs on both faces)
     done_radius: float = 0.5         # m; viewpoints this close to a visited one, or aiming this close to a read sign, are dropped
-    max_visits: int = 2              # visits of a viewpoint whose sign was seen but not read completely (1 = never again)
+    max_visits: int = 3              # visits of a viewpoint whose sign is not settled (1 = never again; the controller reads one at most 3 times)
     retry_after_sec: float = 10.0    # s after a visit before such a viewpoint is offered again (the list must change for the controller)
 
 
@@ -243,14 +243,16 @@ def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]
 
     visited: (x, y) or (x, y, time [s]) of each visit report. signs: (x, y, yaw out of the wall, complete)
     of the confirmed signs; complete = room number and name lines read. unfinished: (x, y, yaw) of the signs
-    seen but not complete (fewer sightings than needed, or no name lines).
+    seen but not settled (fewer sightings than needed, no name lines, or lines not yet read alike from enough
+    good views: door_sign_fusion.DoorSignMap.is_settled).
     Dropped: viewpoints within `done_radius` of a visited pose, unless an unfinished sign hangs where the
     viewpoint aims (within `done_radius` of its target, facing it), the viewpoint had fewer than `max_visits`
-    visits and the last is `retry_after_sec` old: a sign read once (a misreading, or a frame or two in the
-    dwell time) is then read again from there. And, for each complete sign facing the viewpoint, those
-    aiming within `done_radius` of it or at its door (a door face carries one sign). An incomplete sign (say,
-    the room number read at a slant from the neighbouring viewpoint) drops nothing, so the viewpoint in
-    front of it is still visited and the name lines are read there."""
+    visits and the last is `retry_after_sec` old: a sign read once or partly (a misreading, a frame or two in
+    the dwell time, a line cut off) is then read again from there. And, for each complete sign facing the
+    viewpoint, those aiming within `done_radius` of it or at its door (a door face carries one sign), except
+    the viewpoint aiming at that very sign while it is unfinished: its lines are read in front of it, not from
+    the next jamb. An incomplete sign (say, the room number read at a slant from the neighbouring viewpoint)
+    drops nothing, so the viewpoint in front of it is still visited and the name lines are read there."""
     reach = config.door_max_width / 2.0 + config.sign_offset + config.done_radius
     kept = []
     for v in viewpoints:
@@ -259,19 +261,25 @@ def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]
         def faces(yaw):
             return math.cos(yaw) * facing[0] + math.sin(yaw) * facing[1] < 0.0
 
+        def at_target(x, y):
+            return math.hypot(v.target_x - x, v.target_y - y) < config.done_radius
+
+        aimed = any(faces(yaw) and at_target(x, y) for x, y, yaw in unfinished)
         visits = [p for p in visited if math.hypot(v.x - p[0], v.y - p[1]) < config.done_radius]
         if visits:
             last = max(p[2] if len(p) > 2 else float('-inf') for p in visits)
-            aimed = any(faces(yaw) and math.hypot(v.target_x - x, v.target_y - y) < config.done_radius
-                        for x, y, yaw in unfinished)
             if not aimed or len(visits) >= config.max_visits or now - last < config.retry_after_sec:
                 continue
         read = False
         for x, y, yaw, complete in signs:
             if not complete or not faces(yaw):
                 continue  # incomplete, or facing away: it hangs on the other face of the wall
-            if math.hypot(v.target_x - x, v.target_y - y) < config.done_radius or \
-                    math.hypot(v.door_x - x, v.door_y - y) < reach:
+            if at_target(x, y):
+                if aimed:
+                    continue  # this viewpoint's own sign, not settled yet
+                read = True
+                break
+            if math.hypot(v.door_x - x, v.door_y - y) < reach:
                 read = True
                 break
         if not read:
