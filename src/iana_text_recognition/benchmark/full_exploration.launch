@@ -5,7 +5,7 @@
        the controller (Explore with ReadSign detours, GoToLabel), text_recognition and door_sign_mapper on
        SLAM's map. The driver talks to the controller only. Run it with scripts/benchmark_full_exploration.sh. -->
   <arg name="world" default="imvs_office"/>
-  <arg name="explore_sec" default="1500"/>
+  <arg name="explore_sec" default="2700"/>  <!-- s sim; the run ends its exploration earlier when no frontier is left -->
   <arg name="real_time_factor" default="1.0"/>
   <!-- A bag of what the reader saw and where the robot truly stood (small: no images), for offline analysis:
        the frames can be rendered again from the true poses with iana_sim's renderer. '' = no bag. -->

@@ -2,10 +2,12 @@
 # The imvs_office door-sign benchmark end to end (benchmark/full_exploration.launch) on its own ROS master;
 # prints the driver's figures and the CPU time of the whole launch. Usage (from a sourced workspace):
 #   nice -n 10 src/iana_text_recognition/scripts/benchmark_full_exploration.sh [port] [explore_sec] [log] [bag]
+# explore_sec: cap of the exploration in sim time (default 2700 s); the explore phase ends earlier when the
+#   controller's Explore task ends (the explorer found no frontier left)
 # bag: record texts_in_image and the true pose into this file (see benchmark/full_exploration.launch)
 set -u
 port=${1:-12210}
-explore_sec=${2:-1500}
+explore_sec=${2:-2700}
 log=${3:-/tmp/full_exploration_$port.log}
 bag=${4:-}
 export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost
