@@ -9,6 +9,11 @@ robot_radius: 0.18
 # [m] added to robot_radius for the inscribed radius (0.22 m). It covers the grid: a robot anywhere in a cell
 # whose centre is 0.22 m from an obstacle point is still 0.22 - 0.025*sqrt(2) = 0.185 m from it.
 footprint_padding: 0.04
+# [m] echoes and map-prior walls closer than this to the robot's centre are dropped: the robot's own plates
+# (the A1's range_min is 0.15 m) and a localization error must not put an obstacle inside the robot. It was the
+# whole robot_radius: a door jamb the body had reached then vanished from the local costmap, and yield/escape
+# arcs could sweep on into it. Now an obstacle 0.16-0.22 m away stays, and DWA only lets the robot move away.
+footprint_clearing_radius: 0.16
 
 obstacle_layer:
   enabled: true

@@ -35,6 +35,13 @@ moving_obstacles:
   # then it is predicted on this long. A person overtaking the robot walks into the dead angle.
   max_coast: 2.0
   min_radius: 0.2            # [m] a person seen from one side shows only part of the body
+  # [m] an echo this close to a wall or object of the map (the local costmap's map prior) is "on the map"; a
+  # cluster with map_fraction of its echoes on the map is never a mover. Seen from a moving robot a door jamb or
+  # a wall's end shows a changing part of itself and its centroid wandered at up to 0.5 m/s: the robot waited
+  # for and yielded to walls (the people-free test room: 9 waits and 15 yields in 15 goals). 0 disables it. Larger
+  # than the localization error (SLAM: <= 0.08 m), smaller than the gap between a wall and a person walking by.
+  map_gate: 0.12
+  map_fraction: 0.5
   # [s] while every free arc meets a walking person the robot stands and waits (no recoveries: a rotate
   # recovery would turn it in the person's way); after this long the normal patience/recoveries take over.
   wait_timeout: 20.0

@@ -8,6 +8,7 @@ A fraction of the goals is unreachable (free space outside the robot's connected
 reports whether and how fast they were aborted. A measurement, not a test.
 """
 import argparse
+import dataclasses
 import heapq
 import json
 import math
@@ -28,8 +29,9 @@ from nav_msgs.msg import OccupancyGrid
 try:  # the simulator's people move as a pure function of sim time: contacts with them are found geometrically
     from iana_sim.people import PersonTrack
     from iana_sim.world_loader import load_world
+    from iana_sim.world_state import WorldState
 except ImportError:
-    PersonTrack = load_world = None
+    PersonTrack = load_world = WorldState = None
 
 ROBOT_RADIUS = 0.18     # [m] Kobuki: the shortest path keeps the robot's centre this far from walls
 CONTACT_GAP = 0.01      # [m] robot-person gap counted as a contact
@@ -148,10 +150,14 @@ def main():
 
     tracks = []
     world_start = (0.0, 0.0, 0.0)
+    statics = None         # the world without its people: true gaps to walls, jambs and furniture
     if args.world and load_world is not None:
         world = load_world(args.world)
         tracks = [PersonTrack(spec) for spec in world.people]
         world_start = tuple(world.start)
+        statics = WorldState(dataclasses.replace(world, people=[]))
+    wall_contacts = []     # one entry per wall/furniture contact episode, in any direction (bumpers: front only)
+    wall_touching = [False]
     contacts = []          # one entry per person contact episode, with what the robot and the person did
     touching = set()
 
@@ -193,11 +199,32 @@ def main():
             elif gap > 3 * CONTACT_GAP:
                 touching.discard(i)
 
+    def check_walls(p, stamp):
+        # Ground-truth frame (origin = the robot's start pose) into world coordinates.
+        sx, sy, syaw = world_start
+        c, sn = math.cos(syaw), math.sin(syaw)
+        x, y = sx + c * p.position.x - sn * p.position.y, sy + sn * p.position.x + c * p.position.y
+        gap, bearing = statics.clearance(x, y, ROBOT_RADIUS)
+        if gap < CONTACT_GAP and not wall_touching[0]:
+            wall_touching[0] = True
+            ryaw = yaw_of(p.orientation) + syaw
+            rel = None if bearing is None else math.atan2(math.sin(bearing - ryaw), math.cos(bearing - ryaw))
+            wall_contacts.append({'t': round(stamp.to_sec(), 2), 'robot': [round(p.position.x, 2),
+                                  round(p.position.y, 2), round(yaw_of(p.orientation), 2)], 'gap': round(gap, 3),
+                                  'bearing_in_robot': None if rel is None else round(rel, 2),
+                                  'cmd_age': round((stamp - state['last_motion_cmd']).to_sec(), 2),
+                                  'last_cmd': state['last_cmd']})
+            print('WALL_CONTACT ' + json.dumps(wall_contacts[-1]), flush=True)
+        elif gap > 3 * CONTACT_GAP:
+            wall_touching[0] = False
+
     def on_pose(msg):
         with lock:
             p = msg.pose
             if tracks:
                 check_people(p, msg.header.stamp)
+            if statics is not None:
+                check_walls(p, msg.header.stamp)
             if state['pose'] is not None:
                 state['travelled'] += math.hypot(p.position.x - state['pose'].position.x,
                                                  p.position.y - state['pose'].position.y)
@@ -260,6 +287,8 @@ def main():
             'person_contacts': sum(len(r.get('person_contacts', [])) for r in results),
             'person_contacts_robot_moving': sum(1 for r in results for c in r.get('person_contacts', [])
                                                 if c['cmd_age'] < 0.3),
+            'wall_contacts': sum(len(r.get('wall_contacts', [])) for r in results),
+            'wall_contacts_measured': statics is not None,
             'error_map_mean_max': stat('error_map', ok), 'error_true_mean_max': stat('error_true', ok),
             'yaw_error_map_mean_max': stat('yaw_error_map', ok),
             'path_ratio_mean_max': stat('path_ratio', ok), 'path_ratio_goal_mean_max': stat('path_ratio_goal', ok),
@@ -302,6 +331,7 @@ def main():
             state['travelled'] = 0.0
             bumps0, stopped0 = state['bumps'], state['bumps_stopped']
             contacts0 = len(contacts)
+            walls0 = len(wall_contacts)
             bumps_log0 = len(bump_log)
         t0 = rospy.Time.now()
         client.send_goal(goal)
@@ -317,12 +347,13 @@ def main():
             bumps = state['bumps'] - bumps0
             bumps_stopped = state['bumps_stopped'] - stopped0
             goal_contacts = contacts[contacts0:]
+            goal_walls = wall_contacts[walls0:]
             goal_bumps = bump_log[bumps_log0:]
         res = {'goal': [round(gx, 3), round(gy, 3), round(gyaw, 3)], 'start': [round(start[0], 3), round(start[1], 3)],
                'unreachable': unreachable, 'state': client.get_state() if finished else -1,
                'text': client.get_goal_status_text(), 'time': round(elapsed, 2), 'bumps': bumps,
                'bumps_while_stopped': bumps_stopped, 'person_contacts': goal_contacts,
-               'bump_details': goal_bumps}
+               'bump_details': goal_bumps, 'wall_contacts': goal_walls}
         if not unreachable:
             try:
                 t = tf.lookup_transform('map', 'base_footprint', rospy.Time(0), rospy.Duration(1.0)).transform

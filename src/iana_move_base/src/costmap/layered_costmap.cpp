@@ -186,12 +186,32 @@ void LayeredCostmap::SetPrior(const LayeredCostmap& source, double tx, double ty
   }
 }
 
+bool LayeredCostmap::PriorNear(double x, double y, double radius) const {
+  const GridGeometry& g = master_.geometry;
+  if (prior_.size() != g.Size() || g.Size() == 0) return false;
+  int cx, cy;
+  g.WorldToMap(x, y, &cx, &cy);
+  const int r = static_cast<int>(std::ceil(radius / g.resolution));
+  for (int my = cy - r; my <= cy + r; ++my) {
+    for (int mx = cx - r; mx <= cx + r; ++mx) {
+      if (!g.Contains(mx, my) || prior_[g.Index(mx, my)] != kLethal) continue;
+      double wx, wy;
+      g.MapToWorld(mx, my, &wx, &wy);
+      if (std::hypot(wx - x, wy - y) <= radius) return true;
+    }
+  }
+  return false;
+}
+
 void LayeredCostmap::Update() {
   const size_t n = master_.geometry.Size();
   const uint8_t unknown = config_.track_unknown_space ? kUnknown : kFree;
+  observed_.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
     uint8_t c = has_static_ && config_.use_static_map ? static_[i] : unknown;
     const uint8_t o = config_.use_obstacles ? obstacle_[i] : kUnknown;
+    observed_[i] = (o != kUnknown || (has_static_ && config_.use_static_map && static_[i] != kUnknown) ||
+                    (prior_.size() == n && prior_[i] == kLethal)) ? 1 : 0;
     // costmap_2d's updateWithMax: an observation overrides "unknown" and can only raise a known cost.
     if (o != kUnknown && (c == kUnknown || o > c)) c = o;
     if (prior_.size() == n && prior_[i] == kLethal) c = kLethal;

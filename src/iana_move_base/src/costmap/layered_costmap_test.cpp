@@ -189,6 +189,30 @@ TEST(LayeredCostmap, PriorKeepsMapWallsTheLidarDoesNotSee) {
   EXPECT_LT(local.costs().At(mx, my), kInscribed);
 }
 
+TEST(LayeredCostmap, ObservedMarksWhatScansAndThePriorHaveSeen) {
+  CostmapConfig config;
+  config.use_static_map = false;
+  config.track_unknown_space = false;
+  LayeredCostmap local(config);
+  local.Resize(Geometry(80, 80, -2.0, -2.0));
+  ScanInFrame scan;
+  scan.end_x = {1.0};
+  scan.end_y = {0.0};
+  scan.hit = {true};
+  local.AddScan(scan);
+  local.Update();
+  const GridGeometry& g = local.geometry();
+  int mx, my;
+  ASSERT_TRUE(g.WorldToMap(0.5, 0.0, &mx, &my));
+  EXPECT_EQ(local.observed()[g.Index(mx, my)], 1);  // cleared by the beam
+  ASSERT_TRUE(g.WorldToMap(1.0, 0.0, &mx, &my));
+  EXPECT_EQ(local.observed()[g.Index(mx, my)], 1);  // the echo
+  ASSERT_TRUE(g.WorldToMap(-1.0, 0.0, &mx, &my));
+  EXPECT_EQ(local.observed()[g.Index(mx, my)], 0);  // never seen, although its cost says free
+  EXPECT_EQ(local.costs().At(mx, my), kFree);
+  EXPECT_TRUE(local.observed().size() == g.Size());
+}
+
 TEST(LayeredCostmap, OccupancyConversion) {
   const std::vector<int8_t> o = ToOccupancy({0, 1, 128, 252, 253, 254, 255});
   EXPECT_EQ(o[0], 0);

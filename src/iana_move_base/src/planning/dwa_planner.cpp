@@ -109,6 +109,28 @@ bool DwaPlanner::SimulateFor(double duration, const CostGrid& costmap, const Pos
   // always allowed (it cannot bring a round robot closer to anything). Without the end condition the robot
   // could creep, cycle after cycle, from the edge of the zone into contact.
   const bool escaping = costmap.At(mx, my) >= kInscribed;
+  // Inside the zone the inscribed cells say nothing about which way is closer to what: a yield or escape arc
+  // that crossed them could sweep the body through a wall beside or behind the robot (imvs_office door jambs,
+  // backing off from a person with the jamb in the lidar's dead angle). So, escaping, no pose may come closer to
+  // any obstacle cell within the inscribed radius than the start pose was.
+  const double start_x = p.x, start_y = p.y;
+  const double r_in = config_.robot_radius;
+  const int reach = static_cast<int>(std::ceil(r_in / g.resolution));
+  auto approaches = [&](const Pose2& q) {
+    int qx, qy;
+    g.WorldToMap(q.x, q.y, &qx, &qy);
+    for (int cy = qy - reach; cy <= qy + reach; ++cy) {
+      for (int cx = qx - reach; cx <= qx + reach; ++cx) {
+        if (!g.Contains(cx, cy) || costmap.At(cx, cy) != kLethal) continue;
+        double wx, wy;
+        g.MapToWorld(cx, cy, &wx, &wy);
+        const double d = std::hypot(wx - q.x, wy - q.y);
+        if (d < r_in && d < std::hypot(wx - start_x, wy - start_y) - 1e-3) return true;
+      }
+    }
+    return false;
+  };
+  const bool check_observed = vel.v < 0.0 && observed_ != nullptr && observed_->size() == g.Size();
   for (int i = 0; i < steps; ++i) {
     // Exact arc integration, so that long steps do not cut corners.
     if (std::fabs(vel.w) > 1e-9) {
@@ -124,6 +146,8 @@ bool DwaPlanner::SimulateFor(double duration, const CostGrid& costmap, const Pos
     if (!g.WorldToMap(p.x, p.y, &mx, &my)) return false;
     const uint8_t c = costmap.At(mx, my);
     if (c == kLethal || c == kUnknown || (c == kInscribed && !escaping)) return false;
+    if (escaping && c == kInscribed && approaches(p)) return false;
+    if (check_observed && !(*observed_)[g.Index(mx, my)]) return false;
     *max_cost = std::max(*max_cost, static_cast<int>(c));
   }
   if (escaping && std::fabs(vel.v) > 1e-6) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "iana_move_base/costmap/inflation.h"
@@ -228,6 +229,65 @@ TEST(DwaPlanner, InsideTheInscribedZoneItNeverCreepsCloser) {
   int c = 0;
   EXPECT_TRUE(dwa.Simulate(scene.grid, {0, 0, 0}, {0.0, 0.5}, &traj, &c));
   EXPECT_FALSE(dwa.Simulate(scene.grid, {0, 0, 0}, {0.02, 0.0}, &traj, &c));  // creeping forward: refused
+}
+
+TEST(DwaPlanner, EscapingOrYieldingNeverSweepsTheBodyPastAJambEnd) {
+  // imvs_office: the robot stands in a 1 m doorway 0.2 m from the west jamb (inside the inscribed zone), a wall
+  // that ends at x = 0. Arcs that start in the zone may cross inscribed cells; passing the jamb's end they never
+  // touch its lethal cells and end in the free opening beyond, yet the body sweeps through the jamb's corner.
+  Scene scene;
+  for (int k = 0; k < 20; ++k) scene.Add(-0.975 + 0.05 * k, 0.225);  // wall y = 0.225, ending at x = 0
+  scene.Finish();
+  DwaConfig config;
+  DwaPlanner dwa(config);
+  const Pose2 start{-0.075, 0.025, 0.0};
+  auto clearance = [&](const Pose2& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Point2& o : scene.obstacles) d = std::min(d, std::hypot(p.x - o.x, p.y - o.y));
+    return d;
+  };
+  const double start_clearance = clearance(start);
+  ASSERT_LT(start_clearance, config.robot_radius);  // escaping
+  int accepted = 0;
+  for (double v = -0.15; v <= 0.5001; v += 0.025) {
+    for (double w = -2.0; w <= 2.0001; w += 0.1) {
+      for (double duration : {config.sim_time, config.evade_horizon}) {
+        std::vector<Pose2> traj;
+        int c = 0;
+        if (!dwa.SimulateFor(duration, scene.grid, start, {v, w}, &traj, &c)) continue;
+        ++accepted;
+        for (const Pose2& p : traj) {
+          ASSERT_GE(clearance(p), start_clearance - 1e-3) << "v " << v << " w " << w << " at " << p.x << ", " << p.y;
+        }
+      }
+    }
+  }
+  EXPECT_GT(accepted, 0);  // moving away (and turning in place) stays possible
+}
+
+TEST(DwaPlanner, BacksOffOnlyIntoCellsItHasObserved) {
+  // The local costmap calls never-seen cells free; behind the robot lies the lidar's 40 deg dead angle.
+  Scene scene;
+  scene.Finish();
+  std::vector<uint8_t> observed(scene.grid.geometry.Size(), 1);
+  for (int my = 0; my < scene.grid.geometry.height; ++my) {
+    for (int mx = 0; mx < scene.grid.geometry.width; ++mx) {
+      double x, y;
+      scene.grid.geometry.MapToWorld(mx, my, &x, &y);
+      if (x < -0.1) observed[scene.grid.geometry.Index(mx, my)] = 0;  // never seen: behind the robot
+    }
+  }
+  DwaPlanner dwa{DwaConfig()};
+  std::vector<Pose2> traj;
+  int c = 0;
+  EXPECT_TRUE(dwa.SimulateFor(3.0, scene.grid, {0, 0, 0}, {-0.15, 0.0}, &traj, &c));  // no mask: all counts as seen
+  dwa.SetObserved(&observed);
+  EXPECT_FALSE(dwa.SimulateFor(3.0, scene.grid, {0, 0, 0}, {-0.15, 0.0}, &traj, &c));
+  EXPECT_TRUE(dwa.SimulateFor(3.0, scene.grid, {0, 0, M_PI}, {-0.15, 0.0}, &traj, &c));  // backing into seen cells
+  EXPECT_TRUE(dwa.SimulateFor(1.5, scene.grid, {0, 0, M_PI}, {0.3, 0.0}, &traj, &c));   // forward: unchanged
+  std::vector<uint8_t> wrong_size(10, 0);
+  dwa.SetObserved(&wrong_size);  // a mask for another grid is ignored rather than read out of bounds
+  EXPECT_TRUE(dwa.SimulateFor(3.0, scene.grid, {0, 0, 0}, {-0.15, 0.0}, &traj, &c));
 }
 
 TEST(DwaPlanner, RespectsTheDynamicWindow) {

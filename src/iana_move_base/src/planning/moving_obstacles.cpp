@@ -8,12 +8,15 @@
 namespace iana_move_base {
 
 std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::Clusters(const Point2& sensor,
-                                                                            const std::vector<Point2>& points) const {
+                                                                            const std::vector<Point2>& points,
+                                                                            const std::vector<bool>* on_map) const {
+  if (on_map != nullptr && on_map->size() != points.size()) on_map = nullptr;
   struct Acc {
     double sx = 0.0, sy = 0.0, x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
-    int n = 0;
+    int n = 0, n_map = 0;
     size_t first = 0, last = 0;
-    void Add(const Point2& p, size_t i) {
+    void Add(const Point2& p, size_t i, bool mapped) {
+      n_map += mapped ? 1 : 0;
       if (n == 0) {
         x0 = x1 = p.x;
         y0 = y1 = p.y;
@@ -36,6 +39,7 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::Clusters(cons
       y0 = std::min(y0, o.y0);
       y1 = std::max(y1, o.y1);
       n += o.n;
+      n_map += o.n_map;
     }
   };
   std::vector<Acc> accs;
@@ -53,7 +57,7 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::Clusters(cons
     if (prev == nullptr || (p.x - prev->x) * (p.x - prev->x) + (p.y - prev->y) * (p.y - prev->y) > gap2) {
       accs.emplace_back();
     }
-    accs.back().Add(p, i);
+    accs.back().Add(p, i, on_map != nullptr && (*on_map)[i]);
     prev = &p;
   }
   // A 360 degree scan closes on itself: the cluster at the last beam continues into the one at the first.
@@ -69,7 +73,7 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::Clusters(cons
   for (const Acc& a : accs) {
     const double extent = std::hypot(a.x1 - a.x0, a.y1 - a.y0);
     if (a.n < config_.min_cluster_points || extent > config_.max_cluster_extent) continue;
-    clusters.push_back({a.sx / a.n, a.sy / a.n, extent});
+    clusters.push_back({a.sx / a.n, a.sy / a.n, extent, a.n_map >= config_.map_fraction * a.n && a.n_map > 0});
   }
   return clusters;
 }
@@ -98,11 +102,12 @@ void MovingObstacleTracker::FitVelocity(Track* track) {
   track->vy = sty / stt;
 }
 
-void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std::vector<Point2>& points) {
+void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std::vector<Point2>& points,
+                                   const std::vector<bool>* on_map) {
   if (!std::isfinite(stamp)) return;
   if (stamp < last_stamp_) tracks_.clear();  // time went back (simulator or bag restarted)
   last_stamp_ = stamp;
-  const std::vector<Cluster> clusters = Clusters(sensor, points);
+  const std::vector<Cluster> clusters = Clusters(sensor, points, on_map);
 
   // Greedy nearest-neighbour association between predicted tracks and clusters, closest pairs first.
   std::vector<std::tuple<double, size_t, size_t>> pairs;
@@ -127,6 +132,7 @@ void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std
     tr.obs.push_back({stamp, clusters[ci].x, clusters[ci].y});
     while (tr.obs.size() > 2 && stamp - tr.obs.front().t > config_.history) tr.obs.pop_front();
     tr.radius = std::max(config_.min_radius, 0.5 * clusters[ci].extent);
+    tr.on_map = clusters[ci].on_map;
     FitVelocity(&tr);
   }
   std::vector<Track> kept;
@@ -145,13 +151,15 @@ void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std
     Track tr;
     tr.obs.push_back({stamp, clusters[ci].x, clusters[ci].y});
     tr.radius = std::max(config_.min_radius, 0.5 * clusters[ci].extent);
+    tr.on_map = clusters[ci].on_map;
     kept.push_back(std::move(tr));
   }
   tracks_.swap(kept);
 }
 
 bool MovingObstacleTracker::IsMover(const Track& tr) const {
-  return static_cast<int>(tr.obs.size()) >= config_.min_observations && std::hypot(tr.vx, tr.vy) >= config_.min_speed;
+  return !tr.on_map && static_cast<int>(tr.obs.size()) >= config_.min_observations &&
+         std::hypot(tr.vx, tr.vy) >= config_.min_speed;
 }
 
 bool MovingObstacleTracker::SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y,

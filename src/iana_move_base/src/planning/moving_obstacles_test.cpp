@@ -129,6 +129,61 @@ TEST(MovingObstacleTracker, AMoverTheScanSeesThroughIsNotCoasted) {
   EXPECT_TRUE(tracker.Movers().empty());
 }
 
+// Echoes within 0.12 m of the map's walls (as the node marks them from the local costmap's map prior).
+std::vector<bool> OnMap(const std::vector<Point2>& points, const std::vector<Segment>& map) {
+  std::vector<bool> on(points.size(), false);
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!std::isfinite(points[i].x)) continue;
+    for (const Segment& s : map) {
+      const double ex = s.x1 - s.x0, ey = s.y1 - s.y0, l2 = ex * ex + ey * ey;
+      double u = l2 > 0.0 ? ((points[i].x - s.x0) * ex + (points[i].y - s.y0) * ey) / l2 : 0.0;
+      u = std::max(0.0, std::min(1.0, u));
+      if (std::hypot(points[i].x - s.x0 - u * ex, points[i].y - s.y0 - u * ey) <= 0.12) on[i] = true;
+    }
+  }
+  return on;
+}
+
+// The robot drives at 0.5 m/s along a wall at the edge of the tracker's 5 m range: only the wall's stretch within
+// 5 m is a cluster (0.9 m), and it travels with the robot. Returns how many scans reported a mover.
+int PhantomScans(bool with_map) {
+  MovingObstacleTracker tracker;
+  const std::vector<Segment> wall = {{-10.0, 4.98, 20.0, 4.98}};
+  int phantom = 0;
+  for (int k = 0; k < 21; ++k) {
+    const double t = k / 7.0;
+    const Point2 sensor{0.5 * t, 0.0};
+    const std::vector<Point2> scan = Scan(sensor, {}, wall);
+    const std::vector<bool> on = OnMap(scan, wall);
+    tracker.Update(t, sensor, scan, with_map ? &on : nullptr);
+    phantom += !tracker.Movers().empty();
+  }
+  return phantom;
+}
+
+TEST(MovingObstacleTracker, AWallCutByTheRangeLimitLooksLikeAMover) {
+  EXPECT_GT(PhantomScans(false), 5);  // the mechanism: a static wall becomes a mover without the map
+}
+
+TEST(MovingObstacleTracker, EchoesOnTheMapAreNeverMovers) {
+  EXPECT_EQ(PhantomScans(true), 0);
+}
+
+TEST(MovingObstacleTracker, APersonWalkingAlongAMapWallIsStillAMover) {
+  MovingObstacleTracker tracker;
+  const std::vector<Segment> walls = {{-5.0, 1.25, 8.0, 1.25}, {-5.0, -1.25, 8.0, -1.25}, {3.0, 1.25, 3.0, 0.75}};
+  for (int k = 0; k < 8; ++k) {
+    const double t = k / 7.0;
+    // 0.5 m from the wall, passing a jamb stub 0.25 m from its body.
+    const std::vector<Point2> scan = Scan({0.0, 0.0}, {{3.5 - 0.9 * t, 0.5, 0.22}}, walls);
+    const std::vector<bool> on = OnMap(scan, walls);
+    tracker.Update(t, {0.0, 0.0}, scan, &on);
+  }
+  const std::vector<MovingObstacle> movers = tracker.Movers();
+  ASSERT_EQ(movers.size(), 1u);
+  EXPECT_NEAR(movers[0].vx, -0.9, 0.15);
+}
+
 // Closed loop in a 2.5 m corridor (the imvs_office corridor's width): the robot drives east to a goal 8 m away,
 // a person walks west towards it at 0.9 m/s slightly off the corridor's centre, and does not give way (the
 // simulator's people never do). The costmap holds the walls and the person's current echoes, as the node's

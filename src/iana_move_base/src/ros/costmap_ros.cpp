@@ -22,6 +22,12 @@ CostmapRos::CostmapRos(const std::string& name, ros::NodeHandle& nh, ros::NodeHa
   p.param("track_unknown_space", c.track_unknown_space, !rolling_window_);
   p.param("transform_tolerance", transform_tolerance_, 0.3);
   p.param("robot_radius", robot_radius_, 0.18);
+  p.param("footprint_clearing_radius", clearing_radius_, 0.16);
+  if (!(clearing_radius_ >= 0.0) || clearing_radius_ > robot_radius_) {
+    ROS_ERROR("%s: footprint_clearing_radius %.3f m must be in [0, robot_radius]; using robot_radius - 0.02",
+              name.c_str(), clearing_radius_);
+    clearing_radius_ = std::max(0.0, robot_radius_ - 0.02);
+  }
   double padding = 0.04;
   p.param("footprint_padding", padding, padding);
   c.inflation.inscribed_radius = robot_radius_ + padding;
@@ -164,7 +170,7 @@ void CostmapRos::AddScan(const sensor_msgs::LaserScan& scan) {
   last_points_stamp_ = scan.header.stamp;
   costmap_->AddScan(in);
   // The robot's own body is never an obstacle (e.g. a beam grazing the robot's plates).
-  costmap_->ClearFootprint(robot.transform.translation.x, robot.transform.translation.y, robot_radius_);
+  costmap_->ClearFootprint(robot.transform.translation.x, robot.transform.translation.y, clearing_radius_);
   last_scan_ = scan.header.stamp;
   dirty_ = true;
 }
@@ -183,7 +189,7 @@ bool CostmapRos::SetPriorFrom(CostmapRos& source) {
   }
   costmap_->SetPrior(source.costmap(), t.transform.translation.x, t.transform.translation.y,
                      tf2::getYaw(t.transform.rotation), robot.transform.translation.x, robot.transform.translation.y,
-                     robot_radius_);
+                     clearing_radius_);
   dirty_ = true;
   return true;
 }

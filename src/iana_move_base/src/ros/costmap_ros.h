@@ -54,6 +54,10 @@ class CostmapRos {
   bool use_static_map_ = true;
   bool use_static_prior_ = false;
   double robot_radius_ = 0.18;
+  // [m] scan cells and map-prior cells this close to the robot's centre are dropped (the robot's own plates, a
+  // localization error putting it into a wall). Smaller than robot_radius: with the whole disc cleared, a jamb
+  // the body had reached vanished from the local costmap and nothing stopped the body going further in.
+  double clearing_radius_ = 0.16;
   double transform_tolerance_ = 0.3;
   std::unique_ptr<LayeredCostmap> costmap_;
   bool dirty_ = true;

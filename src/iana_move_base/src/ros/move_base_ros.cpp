@@ -126,6 +126,8 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     mp.param("max_missing", mc.max_missing, mc.max_missing);
     mp.param("max_coast", mc.max_coast, mc.max_coast);
     mp.param("min_radius", mc.min_radius, mc.min_radius);
+    mp.param("map_gate", mover_map_gate_, mover_map_gate_);
+    mp.param("map_fraction", mc.map_fraction, mc.map_fraction);
     mp.param("wait_timeout", params_.mover_wait_timeout, params_.mover_wait_timeout);
     tracker_ = MovingObstacleTracker(mc);
   }
@@ -263,7 +265,16 @@ void MoveBaseRos::OnScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
   // The map's walls in the local costmap too: the lidar misses glass and thin walls seen edge-on.
   if (local_costmap_->use_static_prior()) local_costmap_->SetPriorFrom(*global_costmap_);
   if (track_movers_ && local_costmap_->last_points_stamp() == scan->header.stamp && !scan->header.stamp.isZero()) {
-    tracker_.Update(scan->header.stamp.toSec(), local_costmap_->last_sensor(), local_costmap_->last_points());
+    const std::vector<Point2>& points = local_costmap_->last_points();
+    // Echoes on the map's walls and objects (the prior just set, through map -> odom) cannot be walking people.
+    const bool gate = mover_map_gate_ > 0.0 && local_costmap_->use_static_prior();
+    if (gate) {
+      on_map_.assign(points.size(), false);
+      for (size_t i = 0; i < points.size(); ++i) {
+        if (std::isfinite(points[i].x)) on_map_[i] = local_costmap_->costmap().PriorNear(points[i].x, points[i].y, mover_map_gate_);
+      }
+    }
+    tracker_.Update(scan->header.stamp.toSec(), local_costmap_->last_sensor(), points, gate ? &on_map_ : nullptr);
   }
 }
 
@@ -504,7 +515,9 @@ void MoveBaseRos::ControlCycle(const ros::TimerEvent&) {
   const double goal_yaw_local = goal_yaw_ + tf2::getYaw(g2l.transform.rotation);
   const Velocity current = have_odom_ ? odom_velocity_ : Velocity();
   dwa_->SetMovers(track_movers_ ? tracker_.Movers() : std::vector<MovingObstacle>());
-  const DwaResult r = dwa_->ComputeVelocity(local_costmap_->Costs(), pose_local, current, local_plan, goal_yaw_local);
+  const CostGrid& local_costs = local_costmap_->Costs();
+  dwa_->SetObserved(&local_costmap_->costmap().observed());
+  const DwaResult r = dwa_->ComputeVelocity(local_costs, pose_local, current, local_plan, goal_yaw_local);
   if (r.goal_reached) {
     Stop();
     std::ostringstream s;

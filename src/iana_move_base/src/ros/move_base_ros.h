@@ -75,6 +75,8 @@ class MoveBaseRos {
   std::unique_ptr<DwaPlanner> dwa_;
   MovingObstacleTracker tracker_;
   bool track_movers_ = true;
+  double mover_map_gate_ = 0.12;  // [m] an echo this close to a map obstacle counts as on the map
+  std::vector<bool> on_map_;
   ros::Time waiting_for_movers_since_;
   RecoveryConfig recovery_config_;
   std::unique_ptr<RecoverySequence> recoveries_;

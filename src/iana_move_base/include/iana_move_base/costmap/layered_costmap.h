@@ -62,9 +62,15 @@ class LayeredCostmap {
   void SetPrior(const LayeredCostmap& source, double tx, double ty, double yaw, double robot_x, double robot_y,
                 double keep_free);
   void ClearPrior() { prior_.clear(); }
+  // True if a prior (static-map) obstacle cell's centre lies within `radius` [m] of (x, y).
+  bool PriorNear(double x, double y, double radius) const;
   // Combines the layers and inflates; call before reading costs().
   void Update();
   const CostGrid& costs() const { return master_; }
+  // Per cell of costs(), set by Update: 1 if a scan, the static map or the prior has ever said what is there.
+  // With track_unknown_space false the costs call never-seen cells free; backing off must not trust that
+  // (the lidar's dead angle behind the robot).
+  const std::vector<uint8_t>& observed() const { return observed_; }
   const GridGeometry& geometry() const { return master_.geometry; }
   bool has_static_map() const { return has_static_; }
   const CostmapConfig& config() const { return config_; }
@@ -80,6 +86,7 @@ class LayeredCostmap {
   std::vector<uint8_t> obstacle_;  // kUnknown = no observation, kFree = seen free, kLethal = seen obstacle
   std::vector<uint8_t> prior_;     // empty, or kFree / kLethal from another costmap's static map
   CostGrid master_;
+  std::vector<uint8_t> observed_;
 };
 
 // Cost grid [0..255] to OccupancyGrid data: 0 -> 0, 1..252 -> 1..98, 253 -> 99, 254 -> 100, 255 -> -1.

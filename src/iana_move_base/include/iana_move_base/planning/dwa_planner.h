@@ -93,6 +93,11 @@ class DwaPlanner {
   }
   bool SimulateFor(double duration, const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
                    std::vector<Pose2>* traj, int* max_cost) const;
+  // Per cell of the costmap given to the next calls: nonzero where something was ever observed
+  // (LayeredCostmap::observed). Reversing arcs may only pass observed cells: behind the robot is the lidar's
+  // dead angle, and a costmap that calls unseen cells free would let the robot back into a wall it never saw.
+  // nullptr (or a size that does not match the costmap): every cell counts as observed.
+  void SetObserved(const std::vector<uint8_t>* observed) { observed_ = observed; }
   // Moving obstacles in the costmap's frame for the next ComputeVelocity calls (empty: none).
   void SetMovers(const std::vector<MovingObstacle>& movers) { movers_ = movers; }
   // Smallest gap [m] between the robot's disc at the end of `traj` (poses sim_time / (size - 1) apart) and the
@@ -122,6 +127,7 @@ class DwaPlanner {
 
   DwaConfig config_;
   std::vector<MovingObstacle> movers_;
+  const std::vector<uint8_t>* observed_ = nullptr;
   bool xy_reached_ = false;
   std::vector<float> field_;
   std::vector<std::pair<float, int>> heap_;

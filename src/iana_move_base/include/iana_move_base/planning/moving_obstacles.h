@@ -35,6 +35,7 @@ struct MovingObstacleConfig {
   // nearer echo (occlusion). A person overtaking the robot walks into the dead angle and was forgotten there.
   double max_coast = 2.0;
   double min_radius = 0.2;              // [m] a person seen from one side shows only part of the body
+  double map_fraction = 0.5;            // a cluster with at least this share of its echoes on the map is static
 };
 
 class MovingObstacleTracker {
@@ -42,7 +43,12 @@ class MovingObstacleTracker {
   explicit MovingObstacleTracker(const MovingObstacleConfig& config = MovingObstacleConfig()) : config_(config) {}
   // One scan: echoes in beam order in a fixed frame (odom), NaN x for a beam without echo; `sensor` is the
   // sensor's position in that frame at time `stamp` [s].
-  void Update(double stamp, const Point2& sensor, const std::vector<Point2>& points);
+  // `on_map` (optional, same size as `points`): the echo lies on a wall or object of the static map. A cluster
+  // mostly on the map is static whatever its centroid does: seen from a moving robot, a wall's end or a door
+  // jamb shows a changing part of itself (occlusion, beam spacing, the jamb seen edge-on), and its centroid
+  // wandered at up to 0.5 m/s — phantom movers the robot waited for, yielded to, and backed into the wall for.
+  void Update(double stamp, const Point2& sensor, const std::vector<Point2>& points,
+              const std::vector<bool>* on_map = nullptr);
   // Tracks moving at >= min_speed with enough observations.
   std::vector<MovingObstacle> Movers() const;
   void Clear() { tracks_.clear(); }
@@ -56,11 +62,14 @@ class MovingObstacleTracker {
     std::deque<Observation> obs;
     double radius = 0.0;
     double vx = 0.0, vy = 0.0;
+    bool on_map = false;  // its last cluster lay on the static map: never a mover
   };
   struct Cluster {
     double x, y, extent;
+    bool on_map;
   };
-  std::vector<Cluster> Clusters(const Point2& sensor, const std::vector<Point2>& points) const;
+  std::vector<Cluster> Clusters(const Point2& sensor, const std::vector<Point2>& points,
+                                const std::vector<bool>* on_map) const;
   // True if an echo in `points` lies beyond the disc (x, y, radius) in its direction from `sensor`: the beam
   // passed where the track is predicted, so it is not there.
   static bool SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y, double radius);
