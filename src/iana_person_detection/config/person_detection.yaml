@@ -21,8 +21,16 @@ camera_hfov: 1.9199             # rad (110 deg) across the image, equidistant fi
 camera_vfov: 0.9425             # rad (54 deg)
 face_min_height: 1.0            # m; lowest chin searched: a seated adult (standing people are higher)
 face_min_distance: 0.8          # m; nearest face of interest
-face_max_distance: 4.0          # m; farthest face of interest (~25 px there: beyond, faces are too small to embed anyway)
+face_max_distance: 4.0          # m; farthest face of interest (~25 px there: beyond, faces are too small to embed anyway);
+                                # the band ends nearer, where faces get smaller than the full detection finds (below)
 face_band_margin: 0.05          # rad (~38 px) below the computed row: servo error, floor slope, a bowed head
+face_width: 0.16                # m; width of dlib's face box on a real face (105 px of a 250 px LFW photo of ~0.38 m)
+face_band_hog_min_px: 72.0      # px in HOG's top pyramid level (its window is 80 px); / (scale_factor * 2^hog_upsample)
+                                # = 72 px at full resolution = faces up to 1.48 m away: the band ends there, farther
+                                # (smaller, lower) faces are not found by the full detection anyway (HOG 0.5/1: 72-80 px
+                                # 11/11, 64-72 px 18/20, 56-64 px 19/28). At the face tracker's home tilt (-0.35 rad)
+                                # 504 instead of 608 rows, 65.4 vs 81.7 ms CPU, no face lost (benchmark_face_band.py).
+                                # Haar: haar_min_size / scale_factor. 0 = the band reaches face_max_distance
 full_detection_interval: 3      # frames; the whole ROI is searched every 3rd frame (and whenever nobody is tracked),
                                 # in between only around recent tracks (a few ms instead of ~90 ms; a newcomer next to
                                 # a tracked person waits at most 2 frames)

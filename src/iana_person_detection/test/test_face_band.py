@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from iana_person_detection.face_band import (FaceBand, FaceBandConfig, TiltHistory, lowest_face_row,
-                                             project_equidistant, to_optical)
+from iana_person_detection.face_band import (FaceBand, FaceBandConfig, TiltHistory, detectable_distance,
+                                             lowest_face_row, min_detected_face_px, project_equidistant, to_optical)
 from iana_person_detection.face_detection import DetectorConfig
 from iana_person_detection.pipeline import PersonDetectionPipeline, PipelineConfig
 from iana_person_detection.face_matching import Gallery
@@ -32,13 +32,16 @@ def test_projection_puts_the_optical_axis_at_the_centre_and_the_fov_at_the_edges
     assert v[0] == pytest.approx(360 - 0.2 * 360 / (c.vfov / 2), abs=0.5)
 
 
-@pytest.mark.parametrize("tilt", [-0.5, -0.25, -0.1, 0.0, 0.1, 0.3])
-def test_every_face_of_interest_in_view_lies_above_the_row(tilt):
-    c = FaceBandConfig()
+@pytest.mark.parametrize("min_face_px", [0.0, 72.0])
+@pytest.mark.parametrize("tilt", [-0.5, -0.35, -0.25, -0.1, 0.0, 0.1, 0.3])
+def test_every_face_of_interest_in_view_lies_above_the_row(tilt, min_face_px):
+    c = FaceBandConfig(min_face_px=min_face_px)
     row = lowest_face_row(c, tilt, W, H)
     rng = np.random.default_rng(int(1000 * (tilt + 1)))
     n = 20000
-    d = rng.uniform(c.min_distance, c.max_distance, n)
+    # Faces the full detection can find: at least min_face_px wide (fx * face_width / d), 0 = any size.
+    far = c.max_distance if min_face_px <= 0 else (W / c.hfov) * c.face_width / min_face_px
+    d = rng.uniform(c.min_distance, far, n)
     a = rng.uniform(-c.hfov / 2, c.hfov / 2, n)
     h = rng.uniform(c.min_face_height, 2.0, n)
     u, v, front = project_equidistant(to_optical(d * np.cos(a), d * np.sin(a), h - c.camera_height, tilt),
@@ -46,8 +49,27 @@ def test_every_face_of_interest_in_view_lies_above_the_row(tilt):
     seen = front & (u >= 0) & (u < W) & (v >= 0) & (v < H)
     assert np.all(v[seen] < row)
     # ... and the band is not the whole image: the margin is ~38 px, not more.
-    if 0 < row < H:
-        assert row - np.max(v[seen & (h < c.min_face_height + 0.02)]) < 60
+    low = seen & (h < c.min_face_height + 0.02)
+    if 0 < row < H and np.any(low):
+        assert row - np.max(v[low]) < 60
+
+
+def test_the_band_ends_where_faces_get_too_small_for_the_detector():
+    c = FaceBandConfig()
+    assert detectable_distance(c, W) == c.max_distance                      # no size limit: up to 4 m
+    assert detectable_distance(FaceBandConfig(min_face_px=72.0), W) == pytest.approx(
+        (W / c.hfov) * 0.16 / 72.0) == pytest.approx(1.48, abs=0.01)
+    assert detectable_distance(FaceBandConfig(min_face_px=5.0), W) == c.max_distance
+    assert detectable_distance(FaceBandConfig(min_face_px=500.0), W) == c.min_distance
+    # HOG's smallest face in its top pyramid level, at full resolution: / scale, / 2 per upsampling.
+    assert min_detected_face_px("hog", 0.5, 1, 30, 72.0) == pytest.approx(72.0)
+    assert min_detected_face_px("hog", 1.0, 1, 30, 72.0) == pytest.approx(36.0)
+    assert min_detected_face_px("haar", 0.5, 1, 30, 72.0) == pytest.approx(60.0)
+    # Only far faces are dropped, and they are the lowest ones: the row moves up, most at the home tilt.
+    for tilt in (-0.35, -0.15, 0.0):
+        near, full = lowest_face_row(FaceBandConfig(min_face_px=72.0), tilt, W, H), lowest_face_row(c, tilt, W, H)
+        assert 0 < near < full
+    assert lowest_face_row(FaceBandConfig(min_face_px=72.0), -0.35, W, H) < 0.72 * H < lowest_face_row(c, -0.35, W, H)
 
 
 def test_band_grows_when_the_head_looks_up_and_vanishes_when_it_looks_far_down():
@@ -63,7 +85,10 @@ def test_face_band_needs_a_finite_tilt_and_never_cuts_within_its_rounding():
     band = FaceBand(FaceBandConfig())
     assert band.max_row(None, W, H) is None and band.max_row(float("nan"), W, H) is None
     for tilt in np.linspace(-0.3, 0.3, 61):
-        assert band.max_row(float(tilt), W, H) >= lowest_face_row(band.config, float(tilt), W, H)
+        row = band.max_row(float(tilt), W, H)
+        assert row >= lowest_face_row(band.config, float(tilt), W, H)
+        # Whole 8-row blocks (the 0.5 crop halves exactly, HOG cells as in the whole image), or the full height.
+        assert row % 8 == 0 or row == H
 
 
 def test_tilt_history_takes_the_most_upward_tilt_near_the_image_and_forgets_stale_ones():

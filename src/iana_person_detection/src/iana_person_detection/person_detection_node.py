@@ -18,7 +18,7 @@ from iana_msgs.srv import GetAllPersons, UpdatePersonFeatures
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import Header
 
-from .face_band import FaceBand, FaceBandConfig, TiltHistory
+from .face_band import FaceBand, FaceBandConfig, TiltHistory, detectable_distance, min_detected_face_px
 from .face_detection import DetectorConfig, ModelError, create_detector
 from .face_embedding import FaceEmbedder
 from .face_matching import Gallery, KnownPerson
@@ -69,16 +69,21 @@ def read_config() -> PipelineConfig:
                           max_embeddings_per_frame=int(p("max_embeddings_per_frame", c.max_embeddings_per_frame)))
 
 
-def read_band() -> FaceBand:
-    """The face band from the node's private parameters (see config/person_detection.yaml)."""
+def read_band(detector: DetectorConfig) -> FaceBand:
+    """The face band from the node's private parameters (see config/person_detection.yaml); its far end
+    is where faces become smaller than the full detection (detector) finds."""
     d = FaceBandConfig()
     def p(name, default):
         return float(rospy.get_param("~" + name, default))
+    hog_min_px = p("face_band_hog_min_px", 72.0)
+    min_face_px = (min_detected_face_px(detector.detector, detector.scale_factor, detector.hog_upsample,
+                                        detector.haar_min_size, hog_min_px) if hog_min_px > 0 else 0.0)
     return FaceBand(FaceBandConfig(
         camera_height=p("camera_height", d.camera_height), hfov=p("camera_hfov", d.hfov),
         vfov=p("camera_vfov", d.vfov), min_face_height=p("face_min_height", d.min_face_height),
         min_distance=p("face_min_distance", d.min_distance), max_distance=p("face_max_distance", d.max_distance),
-        margin=p("face_band_margin", d.margin)))
+        margin=p("face_band_margin", d.margin), face_width=p("face_width", d.face_width),
+        min_face_px=min_face_px))
 
 
 def vectors_to_msg(vectors):
@@ -102,11 +107,14 @@ class PersonDetectionNode:
         self.last_stamp = None        # stamp of the newest processed image
         self.last_processed = None    # ROS time when it was processed
         self.camera_silent = False
-        self.band = read_band() if rospy.get_param("~face_band", True) else None
+        self.band = read_band(self.config.detector) if rospy.get_param("~face_band", True) else None
         self.tilts = TiltHistory(str(rospy.get_param("~tilt_joint", "tilt_joint")),
                                  float(rospy.get_param("~tilt_window_sec", 0.3)),
                                  float(rospy.get_param("~joint_state_timeout_sec", 1.0)))
         self.band_active = None       # for logging changes of the band's state only
+        if self.band is not None:
+            rospy.loginfo("face band: faces >= %.0f px (%.2f m away at most) are searched by the full detection",
+                          self.band.config.min_face_px, detectable_distance(self.band.config, 1280))
         self._load_models()
         self.faces_pub = rospy.Publisher("iana/faces_detected", FaceBoundingBoxes, queue_size=5)
         self.known_entered_pub = rospy.Publisher("iana/person_detection/known/entered", KnownPersonEntered, queue_size=10)
