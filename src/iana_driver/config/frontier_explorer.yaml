@@ -21,6 +21,11 @@ selection:
   heading_weight: 0.3            # per rad of turn: a goal behind costs ~1 m extra
   hysteresis_bonus: 1.0          # the current goal must be beaten by 1 m-equivalent to switch
   same_goal_radius: 0.5          # m: a goal this close to the current one counts as the same
+  window_penalty: 10.0           # added to a window frontier's cost (window_* below): rooms within 10 m first;
+                                 # the strips behind desks at imvs_office's glass took 130-276 s of 900 s
+  start_weight: 0.0              # per m of the goal's distance from the start (0: off). 0.5 finished imvs_office's
+                                 # rooms next to the start first (4 of 7 runs had left 1-3 of them for the end, 74-87 %)
+                                 # but then ran out of time before the two farthest rooms: 81.2 % (one run, session 5)
 complete_confirmations: 5       # updates (1 s each) without a frontier before COMPLETE: spans two 2 s SLAM map updates
 max_goal_failures: 2             # failures of one goal area (blacklist_radius) before it is given up for the run
 max_goal_cost: 99                # move_base global costmap value (0..100): 99 inscribed, 100 lethal; no goal there
@@ -44,3 +49,13 @@ seen_delay: 4.0                  # s a pose (or a reached goal, before it counts
 trail_spacing: 0.25              # m between remembered poses (about SLAM's 0.2 m keyframe distance)
 goal_reached_radius: 0.4         # m: this close to a frontier goal counts as reached; move_base's 5 cm / 0.15 rad
                                  # goal tolerance cost several seconds of creeping and turning per goal
+window_margin: 1.2               # m from the bounding box of the occupied cells: a frontier there may look outside
+window_radius: 1.5               # m around the frontier's centroid in which the unknown inside that box is counted
+window_room_area: 3.0            # m^2: less unknown than this there -> window (glass, desk strip); offline on three
+                                 # imvs_office final maps: window front 1.3-2.9 m^2, rooms seen through doors 3.0-3.6
+bump_escape_duration: 4.0        # s of random driving (it backs off first) after a bumper press on the way to a goal;
+                                 # the goal fails (max_goal_failures in one area: given up). move_base ignores the
+                                 # bumper and pushed into imvs_office's glass for 30 s at a time (150-250 s stuck)
+glass_clearance: 0.7             # m from a seen-through cell (no lidar return: glass) to any goal; the glass is in no
+                                 # map and no costmap, and goals on the last free cells before it led move_base into
+                                 # the 0.57 m desk-to-glass strip (150-250 s pushing against the glass per run)

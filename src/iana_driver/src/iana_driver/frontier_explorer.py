@@ -16,7 +16,7 @@ import random
 import numpy as np
 from dataclasses import dataclass, field
 
-from iana_driver.frontiers import grow, blocked_by_costmap, detect_frontiers
+from iana_driver.frontiers import grow, blocked_by_costmap, detect_frontiers, mark_window_frontiers
 from iana_driver.grid import dilate
 from iana_driver.selection import Blacklist, SelectionConfig, is_current, select_frontier
 
@@ -48,6 +48,11 @@ class FrontierExplorerConfig:
     seen_delay: float = 4.0           # s a pose or reached goal must be old before it counts (SLAM map every 2 s)
     trail_spacing: float = 0.25       # m between the remembered poses
     goal_reached_radius: float = 0.4  # m: this close to a frontier goal counts as reached (no fine positioning)
+    glass_clearance: float = 0.7      # m from a seen-through (no return: glass) cell to any goal
+    bump_escape_duration: float = 4.0  # s of random driving (it backs off first) after a bump on the way to a goal
+    window_margin: float = 1.2        # m from the occupied cells' bounding box: a frontier there may be a window
+    window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
+    window_room_area: float = 3.0     # m^2: less unknown than this there, and it is a window (selection penalty)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
 
     def validate(self):
@@ -55,7 +60,8 @@ class FrontierExplorerConfig:
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
                   "progress_distance", "blacklist_radius", "random_duration", "goal_search", "stuck_timeout",
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
-                  "goal_unknown_clearance", "goal_clearance"):
+                  "goal_unknown_clearance", "goal_clearance", "glass_clearance", "bump_escape_duration",
+                  "window_margin", "window_radius", "window_room_area"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -87,6 +93,7 @@ class Decision:
     goal: tuple = None              # (x, y) m for GOAL
     reason: str = ""
     frontiers: list = field(default_factory=list)
+    duration: float = None          # s of random driving for RANDOM; None: the config's random_duration
 
 
 class FrontierExplorer:
@@ -114,6 +121,10 @@ class FrontierExplorer:
         self.escapes = 0                # consecutive escape drives (stuck watchdog)
         self.trail = []                 # (t, x, y) poses every trail_spacing m: viewpoints for seen_through_cells
         self.goals_reached = 0
+        self.start = None               # (x, y) of the first update's pose, for the selection's start term
+        self.bumps = 0                  # bumper presses on the way to goals
+        self._bump_escape = False       # the next update backs off (RANDOM for bump_escape_duration)
+        self._escaping_bump = False     # the running random drive is such a back-off
 
     def _stuck(self, pose, now):
         """True once the robot has stayed within stuck_radius for stuck_timeout s (then the stay restarts)."""
@@ -150,8 +161,22 @@ class FrontierExplorer:
         self.fallbacks = 0
         self.escapes = 0
 
+    def bumped(self):
+        """A bumper was pressed while move_base drove to the current goal.
+
+        move_base neither sees glass nor reacts to the bumper: at imvs_office's window front it kept pushing
+        into the glass with the bumper pressed until the stuck watchdog fired, 30 s later, again and again
+        (250 s lost in one run). The goal counts as failed (twice in one area: given up) and the robot backs off."""
+        self.bumps += 1
+        self.goal_failed("bumper pressed")
+        self._bump_escape = True
+
     def random_done(self):
         """The random drive of a RANDOM decision is over."""
+        if self._escaping_bump:
+            # a back-off of a few seconds: the robot stands where the goal failed, and the blacklist still holds
+            self._escaping_bump = False
+            return
         self.blacklist.clear()
 
     def _check_progress(self, pose, now):
@@ -178,6 +203,8 @@ class FrontierExplorer:
         """pose = (x, y, yaw) in the grid's frame (m, rad); now in s; costmap: move_base's global costmap as a
         Grid (0..100) or None, used to keep goals out of its inscribed zone."""
         self._now = now
+        if self.start is None:
+            self.start = (pose[0], pose[1])
         if not self.trail or math.hypot(pose[0] - self.trail[-1][1], pose[1] - self.trail[-1][2]) \
                 >= self.cfg.trail_spacing:
             self.trail.append((now, pose[0], pose[1]))
@@ -202,9 +229,20 @@ class FrontierExplorer:
         frontiers, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold,
                                             self.cfg.robot_radius, self.cfg.min_frontier_size,
                                             self.cfg.snap_radius, blocked, self.cfg.goal_search,
-                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback)
+                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback,
+                                            self.cfg.glass_clearance)
         frontiers = [f for f in frontiers if not self.given_up.contains(f.goal)]
+        if self.cfg.selection.window_penalty > 0:
+            # Goals at the window front behind desks took 130-276 s of imvs_office's 900 s and left rooms unseen
+            # (the last 10 frontiers of a 94.3 % run were all there); those strips are now left for last.
+            mark_window_frontiers(grid, frontiers, self.cfg.occupied_threshold, self.cfg.window_margin,
+                                  self.cfg.window_radius, self.cfg.window_room_area)
         self.frontiers = frontiers
+        if self._bump_escape:
+            self._bump_escape, self._escaping_bump = False, True
+            self.goal = None
+            return Decision(RANDOM, reason="bumper pressed on the way to a goal: backing off",
+                            frontiers=frontiers, duration=self.cfg.bump_escape_duration)
         if reach.start is None:
             self.goal = None
             return Decision(RANDOM, reason="the robot stands on unknown or occupied cells")
@@ -230,7 +268,8 @@ class FrontierExplorer:
             self.goal_failed("no progress")
         pending = self._promote_visits(now)
         chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal,
-                                 _Union(self.blacklist, self.visited, pending), self.rng, self.goal_centroid)
+                                 _Union(self.blacklist, self.visited, pending), self.rng, self.goal_centroid,
+                                 self.start)
         if chosen is None:
             self.goal = None
             left = [f for f in frontiers if not self.visited.contains(f.goal)]

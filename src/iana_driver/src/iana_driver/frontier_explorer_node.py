@@ -47,6 +47,8 @@ class FrontierExplorerNode:
         self.map_timeout = float(rospy.get_param("~map_timeout", 30.0))
         self.server_timeout = float(rospy.get_param("~server_timeout", 10.0))
         self.lock = threading.Lock()
+        self.mb_goal_active = False
+        self.bump_pending = False       # a bumper was pressed while move_base drove (set by on_bumper)
         self.grid = None
         self.costmap = None
         self.tf = tf2_ros.Buffer()
@@ -55,6 +57,7 @@ class FrontierExplorerNode:
         rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber("move_base/global_costmap/costmap", OccupancyGrid, self.on_costmap, queue_size=1,
                          buff_size=2 ** 24)
+        rospy.Subscriber("mobile_base/events/bumper", msg.BumperEvent, self.on_bumper, queue_size=10)
         self.move_base = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         self.random = actionlib.SimpleActionClient("iana/driver/explore_random", msg.ExploreRandomAction)
         self.server = actionlib.SimpleActionServer("iana/driver/explore_frontier", msg.ExploreAction,
@@ -78,6 +81,17 @@ class FrontierExplorerNode:
         if grid is not None:
             with self.lock:
                 self.costmap = grid
+
+    def on_bumper(self, m):
+        # only move_base's drives: the random explorer handles its own bumps
+        if m.state == msg.BumperEvent.PRESSED and self.mb_goal_active:
+            with self.lock:
+                self.bump_pending = True
+
+    def _take_bump(self):
+        with self.lock:
+            bumped, self.bump_pending = self.bump_pending, False
+        return bumped
 
     def on_map(self, m):
         info = m.info
@@ -165,14 +179,15 @@ class FrontierExplorerNode:
         self._cancel_move_base()
         r = msg.ExploreResult(error_code=code, error_message=text, distance_traveled=self.distance,
                               explored_area=self._explored_area())
-        rospy.loginfo("frontier_explorer: %s (goals sent %d, reached %d, failed %d, %.1f m)", text,
+        rospy.loginfo("frontier_explorer: %s (goals sent %d, reached %d, failed %d, bumps %d, %.1f m)", text,
                       explorer.goals_sent if explorer else 0, explorer.goals_reached if explorer else 0,
-                      explorer.goals_failed if explorer else 0, self.distance)
+                      explorer.goals_failed if explorer else 0, explorer.bumps if explorer else 0, self.distance)
         (self.server.set_succeeded if succeeded else self.server.set_aborted)(r, text)
 
     # --- the action --------------------------------------------------------------------------------------------
     def execute(self, goal):
         self.distance, self.last_pose, self.mb_goal_active = 0.0, None, False
+        self._take_bump()
         allowance = goal.time_allowance.to_sec()
         strategy = goal.strategy.strip() or "frontier"
         R = msg.ExploreResult
@@ -214,6 +229,12 @@ class FrontierExplorerNode:
                     frontiers_left=len(decision.frontiers), distance_traveled=self.distance,
                     explored_area=self._explored_area(), current_goal=self._goal_pose(decision.goal)))
                 if decision.kind == GOAL:
+                    if self._take_bump() and self.mb_goal_active:
+                        rospy.logwarn("frontier_explorer: bumper pressed on the way to (%.2f, %.2f); goal failed",
+                                      self.sent_goal[0], self.sent_goal[1])
+                        self._cancel_move_base()
+                        explorer.bumped()
+                        continue
                     if not self.mb_goal_active or self.sent_goal != decision.goal:
                         x, y = decision.goal
                         self._send_move_base(decision.goal, math.atan2(y - pose[1], x - pose[0]))
@@ -232,9 +253,10 @@ class FrontierExplorerNode:
                         continue
                     self._sleep_until(now + rospy.Duration(self.update_period), deadline)
                 elif decision.kind == RANDOM:
-                    rospy.loginfo("frontier_explorer: random driving for %.0f s: %s", cfg.random_duration,
-                                  decision.reason)
-                    self._drive_random(cfg.random_duration, deadline)
+                    seconds = cfg.random_duration if decision.duration is None else decision.duration
+                    rospy.loginfo("frontier_explorer: random driving for %.0f s: %s", seconds, decision.reason)
+                    self._drive_random(seconds, deadline)
+                    self._take_bump()
                     explorer.random_done()
                 elif decision.kind == COMPLETE:
                     if goal.return_to_start and start_pose is not None:
@@ -258,6 +280,9 @@ class FrontierExplorerNode:
             self._check_preempt(deadline)
             if self.mb_goal_active and self.move_base.get_state() in TERMINAL:
                 return
+            with self.lock:
+                if self.bump_pending:
+                    return
             rospy.sleep(0.05)
 
     def _return_to(self, pose, deadline):

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from iana_driver.grid import standable_mask
+from iana_driver.grid import dilate, standable_mask
 
 _N4 = ((1, 0), (-1, 0), (0, 1), (0, -1))
 _N8 = _N4 + ((1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -27,6 +27,7 @@ class Frontier:
     centroid: tuple             # (x, y) m, mean of the cluster's cells
     path_distance: float        # m, BFS distance from the robot to goal_cell
     size: float = 0.0           # m, number of cells * resolution (the frontier's length)
+    window: bool = False        # looks out of the building (see mark_window_frontiers): visited last
 
 
 @dataclass
@@ -268,14 +269,77 @@ def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, 
 
 def detect_frontiers(grid, robot_xy, occupied_threshold=50, robot_radius=0.22, min_size=0.3,
                      snap_radius=0.3, goal_blocked=None, goal_search=0.2, viewpoints=None, seen_range=0.0,
-                     seen_views=6, fallback_blocked=None):
+                     seen_views=6, fallback_blocked=None, glass_clearance=0.0):
     """Clusters reachable from robot_xy (m); (frontiers, Reachability). goal_blocked: see cluster_frontiers.
     viewpoints: past robot positions (x, y) the map already holds the scans of; frontier cells one of them
-    looked at over free cells within seen_range m are dropped (see seen_through_cells)."""
+    looked at over free cells within seen_range m are dropped (see seen_through_cells), and no goal lies
+    within glass_clearance m of such a cell."""
     cell = grid.to_cell(*robot_xy) if robot_xy is not None else None
     reach = reachable_frontier_cells(grid, cell, occupied_threshold, robot_radius, snap_radius)
     if viewpoints is not None and len(viewpoints) and seen_range > 0 and reach.frontier_cells:
         seen = seen_through_cells(grid, reach.frontier_cells, viewpoints, occupied_threshold, seen_range,
                                   seen_views)
+        if glass_clearance > 0 and seen.any():
+            # The seen-through cells are where the lidar got no return: mostly glass, which no map and no
+            # costmap holds. Goals next to them let move_base plan along the glass into the 0.57 m strip
+            # between a desk and imvs_office's south windows, where the robot pushed against the glass for
+            # 150-250 s (12-18 bumper presses per run). Frontiers left with no goal are dropped: the strip
+            # behind the desk can not be mapped anyway, every beam into it ends in the glass.
+            glass = np.zeros(grid.data.shape, dtype=bool)
+            rc = np.asarray([c for c, s in zip(reach.frontier_cells, seen) if s])
+            glass[rc[:, 0], rc[:, 1]] = True
+            near_glass = dilate(glass, glass_clearance / grid.resolution)
+            goal_blocked = near_glass if goal_blocked is None else goal_blocked | near_glass
+            fallback_blocked = near_glass if fallback_blocked is None else fallback_blocked | near_glass
         reach.frontier_cells = [c for c, s in zip(reach.frontier_cells, seen) if not s]
     return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search, fallback_blocked), reach
+
+
+def occupied_envelope(grid, occupied_threshold):
+    """(r0, r1, c0, c1): the bounding box (cells, inclusive) of the occupied cells, or None without any."""
+    occ = np.argwhere(grid.occupied_mask(occupied_threshold))
+    if not len(occ):
+        return None
+    (r0, c0), (r1, c1) = occ.min(axis=0), occ.max(axis=0)
+    return int(r0), int(r1), int(c0), int(c1)
+
+
+def mark_window_frontiers(grid, frontiers, occupied_threshold, margin, radius, room_area):
+    """Set frontier.window where the frontier looks out of the building rather than into a room.
+
+    The envelope is the bounding box of the map's occupied cells. A window frontier lies within margin m of
+    the envelope's edge and has less than room_area m^2 of unknown inside the envelope within radius m of
+    its centroid: beyond the glass there is only the outside, which no scan will ever map, and the strip
+    between a desk and the window is small. A door into a room not yet entered has the room behind it.
+    Offline on three imvs_office final maps (R 1.5 m): the 22 window-front frontiers held 1.3-2.9 m^2 of
+    unknown inside the envelope, the three west rooms seen only through their doors 3.0-3.6 m^2.
+    """
+    env = occupied_envelope(grid, occupied_threshold) if frontiers else None
+    if env is None:
+        return frontiers
+    r0, r1, c0, c1 = env
+    res = grid.resolution
+    x0, y0 = grid.origin_x + c0 * res, grid.origin_y + r0 * res
+    x1, y1 = grid.origin_x + (c1 + 1) * res, grid.origin_y + (r1 + 1) * res
+    unknown = grid.unknown_mask().copy()
+    # only the unknown inside the envelope counts: outside it lies what no scan can map
+    unknown[:r0, :] = False
+    unknown[r1 + 1:, :] = False
+    unknown[:, :c0] = False
+    unknown[:, c1 + 1:] = False
+    n = max(1, int(round(radius / res)))
+    dr, dc = np.ogrid[-n:n + 1, -n:n + 1]
+    disc = dr * dr + dc * dc <= n * n
+    h, w = unknown.shape
+    for f in frontiers:
+        x, y = f.centroid
+        if min(x - x0, x1 - x, y - y0, y1 - y) > margin:
+            continue
+        r = int(math.floor((y - grid.origin_y) / res))
+        c = int(math.floor((x - grid.origin_x) / res))
+        ra, rb, ca, cb = max(0, r - n), min(h, r + n + 1), max(0, c - n), min(w, c + n + 1)
+        if ra >= rb or ca >= cb:
+            continue
+        d = disc[ra - r + n:rb - r + n, ca - c + n:cb - c + n]
+        f.window = float((unknown[ra:rb, ca:cb] & d).sum()) * res * res < room_area
+    return frontiers

@@ -3,6 +3,8 @@
 cost = distance_weight * path_distance [m]
        - gain_weight * size [m of frontier, a proxy for the unknown area seen on arrival]
        + heading_weight * |heading change to the goal| [rad]
+       + window_penalty if the frontier looks out of the building (frontiers.mark_window_frontiers)
+       + start_weight * straight distance from the frontier's goal to the start [m]
 Lowest wins. The current goal's cost is lowered by hysteresis_bonus while its frontier exists, so the
 explorer does not flip between two nearly equal frontiers as the map grows (the thesis' oscillation in
 corridors, 7.3/8.2). "nearest" takes the smallest path distance (thesis "closest"); "random" draws a
@@ -22,11 +24,14 @@ class SelectionConfig:
     heading_weight: float = 0.3     # 1/rad
     hysteresis_bonus: float = 1.0   # cost units kept by the current goal
     same_goal_radius: float = 0.5   # m: a frontier goal this close to the current one is "the same"
+    window_penalty: float = 10.0    # cost units added to a window frontier: rooms within 10 m come first
+    start_weight: float = 0.0       # 1/m of the goal's distance from the start: areas near it are finished first
 
     def validate(self):
         if self.strategy not in STRATEGIES:
             raise ValueError("strategy must be one of %s, not %r" % (", ".join(STRATEGIES), self.strategy))
-        for k in ("distance_weight", "gain_weight", "heading_weight", "hysteresis_bonus", "same_goal_radius"):
+        for k in ("distance_weight", "gain_weight", "heading_weight", "hysteresis_bonus", "same_goal_radius",
+                  "window_penalty", "start_weight"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -39,9 +44,17 @@ def heading_change(robot_pose, goal):
     return abs(math.atan2(math.sin(bearing - yaw), math.cos(bearing - yaw)))
 
 
-def frontier_cost(cfg, frontier, robot_pose):
-    return (cfg.distance_weight * frontier.path_distance - cfg.gain_weight * frontier.size
-            + cfg.heading_weight * heading_change(robot_pose, frontier.goal))
+def frontier_cost(cfg, frontier, robot_pose, start=None):
+    """start: (x, y) where the exploration began, or None (no start term)."""
+    c = (cfg.distance_weight * frontier.path_distance - cfg.gain_weight * frontier.size
+         + cfg.heading_weight * heading_change(robot_pose, frontier.goal)
+         + (cfg.window_penalty if getattr(frontier, "window", False) else 0.0))
+    if start is not None:
+        # The greedy choice followed imvs_office's corridor away from the start and left the rooms beside it
+        # for the end (4 of 7 runs of 900 s never entered one to three of them: 74-87 %); a rise in cost with
+        # the distance from the start finishes the rooms passed first.
+        c += cfg.start_weight * _dist(frontier.goal, start)
+    return c
 
 
 def _dist(a, b):
@@ -81,7 +94,8 @@ def is_current(cfg, frontier, current_goal, current_centroid=None):
         _dist(centroid, current_centroid) < 2.0 * cfg.same_goal_radius
 
 
-def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=None, rng=None, current_centroid=None):
+def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=None, rng=None, current_centroid=None,
+                    start=None):
     """The frontier to drive to, or None when every one is blacklisted (or there is none)."""
     candidates = [f for f in frontiers if blacklist is None or not blacklist.contains(f.goal)]
     if not candidates:
@@ -98,7 +112,7 @@ def select_frontier(cfg, frontiers, robot_pose, current_goal=None, blacklist=Non
         return candidates[-1]
 
     def cost(f):
-        c = frontier_cost(cfg, f, robot_pose)
+        c = frontier_cost(cfg, f, robot_pose, start)
         if is_current(cfg, f, current_goal, current_centroid):
             c -= cfg.hysteresis_bonus
         return c
