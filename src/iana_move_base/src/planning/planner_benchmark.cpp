@@ -1,6 +1,7 @@
 // Prints planning and local-planner timings: global plans on a 60 m x 60 m map at 5 cm (the Willow Garage
 // plan upsampled, or a synthetic office when no PGM is given) and DWA cycles on a 4 m x 4 m local costmap.
-// A measurement, not a test. Usage: planner_benchmark [map.pgm resolution_m] [pairs]
+// A measurement, not a test. Usage: planner_benchmark [--only=0,4] [map.pgm resolution_m] [pairs]
+// (--only: run just these planner variants, numbered as printed; the first is always run, as the reference.)
 #include <time.h>
 
 #include <chrono>
@@ -93,6 +94,13 @@ double PathLength(const std::vector<Point2>& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string only;
+  if (argc >= 2 && std::string(argv[1]).rfind("--only=", 0) == 0) {
+    only = "," + std::string(argv[1]).substr(7) + ",";
+    --argc;
+    ++argv;
+  }
+  auto wanted = [&](size_t v) { return v == 0 || only.empty() || only.find("," + std::to_string(v) + ",") != std::string::npos; };
   CostGrid grid;
   std::string name = "synthetic office";
   if (argc >= 3 && LoadPgm(argv[1], std::stod(argv[2]), &grid)) {
@@ -145,6 +153,7 @@ int main(int argc, char** argv) {
   std::printf("%zu reachable start/goal pairs >= 20 m apart\n", queries.size());
   std::vector<double> base_len(queries.size(), 0.0);
   for (size_t v = 0; v < variants.size(); ++v) {
+    if (!wanted(v)) continue;
     GlobalPlanner planner(variants[v].config);
     if (v == 4) {
       // Landmarks from the same grid (no sensed obstacles in this benchmark): a one-off cost per map.
@@ -172,10 +181,11 @@ int main(int argc, char** argv) {
       len_ratio += len / base_len[q];
     }
     const double n = static_cast<double>(queries.size());
-    std::printf("%-40s CPU mean %6.1f ms max %6.1f ms | wall mean %6.1f ms max %6.1f ms | expanded %7.0f | length / IANA's %.3f\n",
-                variants[v].name, cpu_total / n, cpu_worst, total / n, worst, expanded / n, len_ratio / n);
+    std::printf("%zu %-40s CPU mean %6.1f ms max %6.1f ms | wall mean %6.1f ms max %6.1f ms | expanded %7.0f | length / IANA's %.3f\n",
+                v, variants[v].name, cpu_total / n, cpu_worst, total / n, worst, expanded / n, len_ratio / n);
   }
 
+  if (!only.empty()) return 0;  // planners only
   // DWA: one control cycle on a 4 m x 4 m local costmap with clutter, robot moving.
   CostGrid local;
   GridGeometry lg;
