@@ -56,6 +56,3 @@ window_room_area: 3.0            # m^2: less unknown than this there -> window (
 bump_escape_duration: 4.0        # s of random driving (it backs off first) after a bumper press on the way to a goal;
                                  # the goal fails (max_goal_failures in one area: given up). move_base ignores the
                                  # bumper and pushed into imvs_office's glass for 30 s at a time (150-250 s stuck)
-glass_clearance: 0.7             # m from a seen-through cell (no lidar return: glass) to any goal; the glass is in no
-                                 # map and no costmap, and goals on the last free cells before it led move_base into
-                                 # the 0.57 m desk-to-glass strip (150-250 s pushing against the glass per run)

@@ -116,3 +116,4 @@ def test_the_explorer_measures_from_its_first_pose():
     ex.update(office(), (7.0, 1.0, 0.0), 0.0)
     ex.update(office(), (6.0, 1.0, 0.0), 1.0)
     assert ex.start == (7.0, 1.0)
+

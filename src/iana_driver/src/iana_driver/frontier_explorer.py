@@ -48,7 +48,6 @@ class FrontierExplorerConfig:
     seen_delay: float = 4.0           # s a pose or reached goal must be old before it counts (SLAM map every 2 s)
     trail_spacing: float = 0.25       # m between the remembered poses
     goal_reached_radius: float = 0.4  # m: this close to a frontier goal counts as reached (no fine positioning)
-    glass_clearance: float = 0.7      # m from a seen-through (no return: glass) cell to any goal
     bump_escape_duration: float = 4.0  # s of random driving (it backs off first) after a bump on the way to a goal
     window_margin: float = 1.2        # m from the occupied cells' bounding box: a frontier there may be a window
     window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
@@ -60,7 +59,7 @@ class FrontierExplorerConfig:
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
                   "progress_distance", "blacklist_radius", "random_duration", "goal_search", "stuck_timeout",
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
-                  "goal_unknown_clearance", "goal_clearance", "glass_clearance", "bump_escape_duration",
+                  "goal_unknown_clearance", "goal_clearance", "bump_escape_duration",
                   "window_margin", "window_radius", "window_room_area"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
@@ -229,8 +228,7 @@ class FrontierExplorer:
         frontiers, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold,
                                             self.cfg.robot_radius, self.cfg.min_frontier_size,
                                             self.cfg.snap_radius, blocked, self.cfg.goal_search,
-                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback,
-                                            self.cfg.glass_clearance)
+                                            viewpoints, self.cfg.seen_range, self.cfg.seen_views, fallback)
         frontiers = [f for f in frontiers if not self.given_up.contains(f.goal)]
         if self.cfg.selection.window_penalty > 0:
             # Goals at the window front behind desks took 130-276 s of imvs_office's 900 s and left rooms unseen

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from iana_driver.grid import dilate, standable_mask
+from iana_driver.grid import standable_mask
 
 _N4 = ((1, 0), (-1, 0), (0, 1), (0, -1))
 _N8 = _N4 + ((1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -269,28 +269,15 @@ def seen_through_cells(grid, cells, viewpoints, occupied_threshold, seen_range, 
 
 def detect_frontiers(grid, robot_xy, occupied_threshold=50, robot_radius=0.22, min_size=0.3,
                      snap_radius=0.3, goal_blocked=None, goal_search=0.2, viewpoints=None, seen_range=0.0,
-                     seen_views=6, fallback_blocked=None, glass_clearance=0.0):
+                     seen_views=6, fallback_blocked=None):
     """Clusters reachable from robot_xy (m); (frontiers, Reachability). goal_blocked: see cluster_frontiers.
     viewpoints: past robot positions (x, y) the map already holds the scans of; frontier cells one of them
-    looked at over free cells within seen_range m are dropped (see seen_through_cells), and no goal lies
-    within glass_clearance m of such a cell."""
+    looked at over free cells within seen_range m are dropped (see seen_through_cells)."""
     cell = grid.to_cell(*robot_xy) if robot_xy is not None else None
     reach = reachable_frontier_cells(grid, cell, occupied_threshold, robot_radius, snap_radius)
     if viewpoints is not None and len(viewpoints) and seen_range > 0 and reach.frontier_cells:
         seen = seen_through_cells(grid, reach.frontier_cells, viewpoints, occupied_threshold, seen_range,
                                   seen_views)
-        if glass_clearance > 0 and seen.any():
-            # The seen-through cells are where the lidar got no return: mostly glass, which no map and no
-            # costmap holds. Goals next to them let move_base plan along the glass into the 0.57 m strip
-            # between a desk and imvs_office's south windows, where the robot pushed against the glass for
-            # 150-250 s (12-18 bumper presses per run). Frontiers left with no goal are dropped: the strip
-            # behind the desk can not be mapped anyway, every beam into it ends in the glass.
-            glass = np.zeros(grid.data.shape, dtype=bool)
-            rc = np.asarray([c for c, s in zip(reach.frontier_cells, seen) if s])
-            glass[rc[:, 0], rc[:, 1]] = True
-            near_glass = dilate(glass, glass_clearance / grid.resolution)
-            goal_blocked = near_glass if goal_blocked is None else goal_blocked | near_glass
-            fallback_blocked = near_glass if fallback_blocked is None else fallback_blocked | near_glass
         reach.frontier_cells = [c for c, s in zip(reach.frontier_cells, seen) if not s]
     return cluster_frontiers(grid, reach, min_size, goal_blocked, goal_search, fallback_blocked), reach
 
