@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  actionlib geometry_msgs move_base_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros)
+  actionlib geometry_msgs iana_msgs move_base_msgs nav_msgs roscpp sensor_msgs std_srvs tf2 tf2_geometry_msgs tf2_ros)
 
 catkin_package(
   INCLUDE_DIRS include

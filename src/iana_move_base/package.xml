@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>actionlib</build_depend>
   <build_depend>geometry_msgs</build_depend>
+  <build_depend>iana_msgs</build_depend>
   <build_depend>move_base_msgs</build_depend>
   <build_depend>nav_msgs</build_depend>
   <build_depend>roscpp</build_depend>
@@ -19,6 +20,7 @@
   <build_depend>tf2_ros</build_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>iana_msgs</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>roscpp</exec_depend>
@@ -32,7 +34,6 @@
   <test_depend>iana_description</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>actionlib_msgs</test_depend>
-  <test_depend>iana_msgs</test_depend>
   <test_depend>iana_sim</test_depend>
   <test_depend>iana_slam_cpp</test_depend>
   <test_depend>robot_state_publisher</test_depend>

@@ -33,6 +33,14 @@ inflation_layer:
   # [1/m] cost = 252 exp(-5 (d - 0.22)): 169 at 0.30 m, 80 at 0.45 m, 48 at 0.55 m (turtlebot's 5.0).
   cost_scaling_factor: 5.0
 
+# Obstacles the bumpers felt (mobile_base/events/bumper): glass and objects below the lidar plane, which the
+# scan never shows and whose marks its ray-traced clearing would erase at once (imvs_office's glass: the robot
+# pushed on against it for minutes). Marked just outside the body across the pressed bumper's arc; kept through
+# the recoveries' clearing; gone with move_base/clear_costmaps.
+bumper_layer:
+  enabled: true
+  keep_time: 120.0   # [s] then forgotten: a person who bumped the robot must not block the place for good
+
 static_layer:
   map_topic: map             # nav_msgs/OccupancyGrid from SLAM (latched)
   lethal_cost_threshold: 65  # [% occupancy] map_server's occupied_thresh 0.65

@@ -45,3 +45,6 @@ moving_obstacles:
   # [s] while every free arc meets a walking person the robot stands and waits (no recoveries: a rotate
   # recovery would turn it in the person's way); after this long the normal patience/recoveries take over.
   wait_timeout: 20.0
+
+bumper:
+  mark_distance: 0.03   # [m] beyond robot_radius: a pressed bumper's obstacle is marked at 0.21 m from the centre

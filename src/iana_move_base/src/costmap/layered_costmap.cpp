@@ -203,6 +203,18 @@ bool LayeredCostmap::PriorNear(double x, double y, double radius) const {
   return false;
 }
 
+void LayeredCostmap::AddContact(double x, double y, double stamp) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(stamp)) return;
+  contacts_.push_back({x, y, stamp});
+}
+
+bool LayeredCostmap::ForgetContactsBefore(double stamp) {
+  const size_t before = contacts_.size();
+  contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(), [stamp](const Contact& c) { return c.stamp < stamp; }),
+                  contacts_.end());
+  return contacts_.size() != before;
+}
+
 void LayeredCostmap::Update() {
   const size_t n = master_.geometry.Size();
   const uint8_t unknown = config_.track_unknown_space ? kUnknown : kFree;
@@ -216,6 +228,13 @@ void LayeredCostmap::Update() {
     if (o != kUnknown && (c == kUnknown || o > c)) c = o;
     if (prior_.size() == n && prior_[i] == kLethal) c = kLethal;
     master_.cost[i] = c;
+  }
+  for (const Contact& contact : contacts_) {
+    int mx, my;
+    if (!master_.geometry.WorldToMap(contact.x, contact.y, &mx, &my)) continue;
+    const size_t i = master_.geometry.Index(mx, my);
+    master_.cost[i] = kLethal;
+    observed_[i] = 1;
   }
   Inflate(config_.inflation, &master_);
 }

@@ -225,5 +225,39 @@ TEST(LayeredCostmap, OccupancyConversion) {
   EXPECT_EQ(o[6], -1);
 }
 
+TEST(LayeredCostmap, ABumperContactSurvivesBeamsAndRecoveriesUntilItExpires) {
+  CostmapConfig config;
+  config.track_unknown_space = false;
+  LayeredCostmap costmap(config);
+  costmap.Resize(Geometry(80, 80));
+  costmap.AddContact(1.5, 2.0, 10.0);  // glass felt by the bumper, invisible to the lidar
+  costmap.Update();
+  int mx, my;
+  costmap.geometry().WorldToMap(1.5, 2.0, &mx, &my);
+  EXPECT_EQ(costmap.costs().At(mx, my), kLethal);
+  EXPECT_EQ(costmap.observed()[costmap.geometry().Index(mx, my)], 1);
+  // A beam without an echo passes through the glass: it must not clear what the bumper felt.
+  costmap.AddScan(OneBeam(0.5, 2.0, 3.4, 2.0, false));
+  // move_base's aggressive clearing forgets all sensed obstacles, but not the contact.
+  costmap.ClearObstaclesOutside(0.0, 0.0, 0.0);
+  costmap.Update();
+  EXPECT_EQ(costmap.costs().At(mx, my), kLethal);
+  // A rolling window moved by whole cells keeps the contact at the same world position.
+  costmap.Recentre(2.3, 2.2);
+  costmap.Update();
+  costmap.geometry().WorldToMap(1.5, 2.0, &mx, &my);
+  EXPECT_EQ(costmap.costs().At(mx, my), kLethal);
+  EXPECT_FALSE(costmap.ForgetContactsBefore(10.0));
+  EXPECT_TRUE(costmap.ForgetContactsBefore(10.5));
+  costmap.Update();
+  EXPECT_LT(costmap.costs().At(mx, my), kInscribed);
+  costmap.AddContact(1.5, 2.0, 20.0);
+  costmap.AddContact(std::nan(""), 2.0, 20.0);  // ignored
+  EXPECT_EQ(costmap.contact_count(), 1u);
+  costmap.ClearContacts();
+  costmap.Update();
+  EXPECT_LT(costmap.costs().At(mx, my), kInscribed);
+}
+
 }  // namespace
 }  // namespace iana_move_base

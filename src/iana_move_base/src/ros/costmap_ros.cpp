@@ -38,6 +38,12 @@ CostmapRos::CostmapRos(const std::string& name, ros::NodeHandle& nh, ros::NodeHa
   p.param("obstacle_layer/raytrace_range", c.obstacles.raytrace_range, 3.0);
   p.param("obstacle_layer/inf_is_valid", c.obstacles.inf_is_valid, true);
   p.param("static_layer/lethal_cost_threshold", c.lethal_threshold, 65);
+  p.param("bumper_layer/enabled", use_contacts_, true);
+  p.param("bumper_layer/keep_time", contact_keep_time_, 120.0);
+  if (!(contact_keep_time_ > 0.0)) {
+    ROS_ERROR("%s: bumper_layer/keep_time %.1f s must be > 0; using 120 s", name.c_str(), contact_keep_time_);
+    contact_keep_time_ = 120.0;
+  }
   c.use_static_map = use_static_map_;
   if (c.inflation.inflation_radius < c.inflation.inscribed_radius) {
     ROS_WARN("%s: inflation_radius %.2f m < inscribed radius %.2f m: no cost gradient outside the robot",
@@ -172,6 +178,32 @@ void CostmapRos::AddScan(const sensor_msgs::LaserScan& scan) {
   // The robot's own body is never an obstacle (e.g. a beam grazing the robot's plates).
   costmap_->ClearFootprint(robot.transform.translation.x, robot.transform.translation.y, clearing_radius_);
   last_scan_ = scan.header.stamp;
+  costmap_->ForgetContactsBefore(ros::Time::now().toSec() - contact_keep_time_);
+  dirty_ = true;
+}
+
+int CostmapRos::AddContacts(const std::vector<Point2>& points) {
+  if (!use_contacts_ || costmap_->geometry().Size() == 0) return 0;
+  geometry_msgs::TransformStamped robot;
+  try {
+    robot = tf_->lookupTransform(global_frame_, robot_base_frame_, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "%s: no TF for a bumper contact: %s", name_.c_str(), e.what());
+    return 0;
+  }
+  tf2::Transform t;
+  tf2::fromMsg(robot.transform, t);
+  const double now = ros::Time::now().toSec();
+  for (const Point2& p : points) {
+    const tf2::Vector3 v = t * tf2::Vector3(p.x, p.y, 0.0);
+    costmap_->AddContact(v.x(), v.y(), now);
+  }
+  dirty_ = true;
+  return static_cast<int>(points.size());
+}
+
+void CostmapRos::ClearContacts() {
+  costmap_->ClearContacts();
   dirty_ = true;
 }
 

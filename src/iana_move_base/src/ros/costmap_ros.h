@@ -38,6 +38,10 @@ class CostmapRos {
   // from source's frame to this one; keeps the robot's own disc free. False (prior dropped) without TF.
   bool SetPriorFrom(CostmapRos& source);
   bool use_static_prior() const { return use_static_prior_; }
+  // Marks obstacles the bumpers felt: `points` [m] in robot_base_frame, through the latest TF. Number marked
+  // (0 with bumper_layer/enabled false or without TF). They stay bumper_layer/keep_time [s].
+  int AddContacts(const std::vector<Point2>& points);
+  void ClearContacts();
   // The last scan's echoes in global_frame in beam order (NaN for beams without an echo) and the sensor's
   // position then: input of the moving-obstacle tracker. `last_points_stamp` is zero before the first scan.
   const std::vector<Point2>& last_points() const { return last_points_; }
@@ -59,6 +63,8 @@ class CostmapRos {
   // the body had reached vanished from the local costmap and nothing stopped the body going further in.
   double clearing_radius_ = 0.16;
   double transform_tolerance_ = 0.3;
+  bool use_contacts_ = true;
+  double contact_keep_time_ = 120.0;
   std::unique_ptr<LayeredCostmap> costmap_;
   bool dirty_ = true;
   bool static_dirty_ = true;

@@ -143,6 +143,13 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   simple_goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &MoveBaseRos::OnSimpleGoal, this);
   scan_sub_ = nh.subscribe("scan", 2, &MoveBaseRos::OnScan, this);
   odom_sub_ = nh.subscribe("odom", 5, &MoveBaseRos::OnOdom, this);
+  pnh.param("bumper/mark_distance", bumper_mark_distance_, bumper_mark_distance_);
+  if (!(bumper_mark_distance_ >= 0.0) || bumper_mark_distance_ > 0.2) {
+    ROS_ERROR("bumper/mark_distance %.3f m must be in [0, 0.2]; using 0.03", bumper_mark_distance_);
+    bumper_mark_distance_ = 0.03;
+  }
+  // Kobuki topic name: the lidar misses glass and objects below its plane; the bumpers feel them.
+  bumper_sub_ = nh.subscribe("mobile_base/events/bumper", 10, &MoveBaseRos::OnBumper, this);
   make_plan_srv_ = pnh.advertiseService("make_plan", &MoveBaseRos::OnMakePlan, this);
   clear_srv_ = pnh.advertiseService("clear_costmaps", &MoveBaseRos::OnClearCostmaps, this);
 
@@ -284,6 +291,33 @@ void MoveBaseRos::OnOdom(const nav_msgs::Odometry::ConstPtr& odom) {
   have_odom_ = true;
 }
 
+void MoveBaseRos::OnBumper(const iana_msgs::BumperEvent::ConstPtr& event) {
+  if (event->state != iana_msgs::BumperEvent::PRESSED) return;
+  // Kobuki's three bumpers split the front half: centre +-30 deg, left/right 30-90 deg to each side. Three
+  // marks across each bumper's arc, just outside the body, become lethal cells in both costmaps.
+  double centre;
+  const char* name;
+  switch (event->bumper) {
+    case iana_msgs::BumperEvent::LEFT: centre = M_PI / 3.0; name = "left"; break;
+    case iana_msgs::BumperEvent::CENTER: centre = 0.0; name = "centre"; break;
+    case iana_msgs::BumperEvent::RIGHT: centre = -M_PI / 3.0; name = "right"; break;
+    default:
+      ROS_ERROR("move_base: ignoring a bumper event for unknown bumper %u", event->bumper);
+      return;
+  }
+  const double r = local_costmap_->robot_radius() + bumper_mark_distance_;
+  std::vector<Point2> points;
+  for (const double offset : {-M_PI / 9.0, 0.0, M_PI / 9.0}) {
+    points.push_back({r * std::cos(centre + offset), r * std::sin(centre + offset)});
+  }
+  const int local = local_costmap_->AddContacts(points);
+  const int global = global_costmap_->AddContacts(points);
+  ROS_WARN("move_base: %s bumper pressed: an obstacle the lidar cannot see is marked in the costmaps (%d local, "
+           "%d global cells)", name, local, global);
+  // Plan around it at once instead of at the next planner_frequency tick.
+  last_plan_attempt_ = ros::Time(0);
+}
+
 PlanResult MoveBaseRos::MakePlan(const Pose2& start, double goal_x, double goal_y) {
   return planner_->Plan(global_costmap_->Costs(), {start.x, start.y}, {goal_x, goal_y});
 }
@@ -366,7 +400,9 @@ bool MoveBaseRos::OnMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan:
 bool MoveBaseRos::OnClearCostmaps(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   global_costmap_->ClearObstacles(0.0, 0.0, 0.0);
   local_costmap_->ClearObstacles(0.0, 0.0, 0.0);
-  ROS_INFO("move_base: costmaps cleared (sensed obstacles forgotten)");
+  global_costmap_->ClearContacts();
+  local_costmap_->ClearContacts();
+  ROS_INFO("move_base: costmaps cleared (sensed obstacles and bumper contacts forgotten)");
   return true;
 }
 

@@ -4,6 +4,7 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <iana_msgs/BumperEvent.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/Odometry.h>
@@ -53,6 +54,7 @@ class MoveBaseRos {
   void OnSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& goal);
   void OnScan(const sensor_msgs::LaserScan::ConstPtr& scan);
   void OnOdom(const nav_msgs::Odometry::ConstPtr& odom);
+  void OnBumper(const iana_msgs::BumperEvent::ConstPtr& event);
   bool OnMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
   bool OnClearCostmaps(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void ControlCycle(const ros::TimerEvent&);
@@ -86,7 +88,8 @@ class MoveBaseRos {
 
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, action_goal_pub_, local_plan_pub_;
-  ros::Subscriber simple_goal_sub_, scan_sub_, odom_sub_;
+  ros::Subscriber simple_goal_sub_, scan_sub_, odom_sub_, bumper_sub_;
+  double bumper_mark_distance_ = 0.03;  // [m] beyond robot_radius: where a pressed bumper's obstacle is marked
   ros::ServiceServer make_plan_srv_, clear_srv_;
   ros::Timer control_timer_;
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """move_base without a simulator: waits for a map and says so, rejects bad goals with reasons, serves
-make_plan / clear_costmaps, publishes costmaps and a plan, and stops the robot when the lidar goes silent."""
+make_plan / clear_costmaps, publishes costmaps and a plan, stops the robot when the lidar goes silent, and
+keeps what a bumper felt in its costmaps although the lidar sees nothing there."""
 import math
 import threading
 import unittest
@@ -11,6 +12,7 @@ import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from iana_msgs.msg import BumperEvent
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan
@@ -180,6 +182,39 @@ class BadInput(unittest.TestCase):
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+
+    def wait_for_costmap(self, predicate, timeout=8.0):
+        deadline = rospy.Time.now() + rospy.Duration(timeout)
+        while rospy.Time.now() < deadline:
+            m = self.global_costmap
+            if m is not None and predicate(m):
+                return True
+            rospy.sleep(0.2)
+        return False
+
+    def test_bumper_contact_stays_in_the_costmap_until_cleared(self):
+        # Runs after test_bad_input_sequence (alphabetical): the map is latched, move_base is idle.
+        self.scanning = True
+        bumper_pub = rospy.Publisher('mobile_base/events/bumper', BumperEvent, queue_size=5)
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while bumper_pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.1)
+        self.assertGreater(bumper_pub.get_num_connections(), 0, 'move_base does not subscribe the bumper')
+        # Robot at the origin facing +x; the centre bumper's mark lies 0.21 m ahead: a lethal cell among
+        # (103..105, 99..100) of the 200 x 200 map from (-5, -5) (y = 0 is a cell border). Every scan beam is
+        # +inf (glass): its ray-traced clearing passes there.
+        def lethal_ahead(m):
+            return any(m.data[y * 200 + x] == 100 for x in (103, 104, 105) for y in (99, 100))
+        self.assertTrue(self.wait_for_costmap(lambda m: not lethal_ahead(m)), 'cell ahead lethal before the bump')
+        bumper_pub.publish(BumperEvent(bumper=7, state=BumperEvent.PRESSED))  # no such bumper: logged, ignored
+        bumper_pub.publish(BumperEvent(bumper=BumperEvent.CENTER, state=BumperEvent.PRESSED))
+        bumper_pub.publish(BumperEvent(bumper=BumperEvent.CENTER, state=BumperEvent.RELEASED))
+        self.assertTrue(self.wait_for_costmap(lethal_ahead), 'the bumper contact never reached the costmap')
+        rospy.sleep(2.5)  # more scans through the contact's cell
+        self.assertTrue(self.wait_for_costmap(lethal_ahead, 1.0), 'a beam without echo cleared the contact')
+        rospy.wait_for_service('move_base/clear_costmaps', 5.0)
+        rospy.ServiceProxy('move_base/clear_costmaps', Empty)()
+        self.assertTrue(self.wait_for_costmap(lambda m: not lethal_ahead(m)), 'clear_costmaps kept the contact')
 
 
 if __name__ == '__main__':

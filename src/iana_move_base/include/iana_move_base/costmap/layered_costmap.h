@@ -64,6 +64,15 @@ class LayeredCostmap {
   void ClearPrior() { prior_.clear(); }
   // True if a prior (static-map) obstacle cell's centre lies within `radius` [m] of (x, y).
   bool PriorNear(double x, double y, double radius) const;
+  // Contact layer: obstacles the bumpers felt (glass, objects below the lidar plane) at (x, y) [m] in this
+  // costmap's frame, felt at `stamp` [s]. The scan cannot clear them (its beams pass through what it cannot
+  // see, so ray-traced clearing would erase the mark and the robot would push into the glass again) and the
+  // recoveries' clearing keeps them; they expire by ForgetContactsBefore and go with ClearContacts.
+  void AddContact(double x, double y, double stamp);
+  // Drops the contacts felt before `stamp` [s]; true if any was dropped.
+  bool ForgetContactsBefore(double stamp);
+  void ClearContacts() { contacts_.clear(); }
+  size_t contact_count() const { return contacts_.size(); }
   // Combines the layers and inflates; call before reading costs().
   void Update();
   const CostGrid& costs() const { return master_; }
@@ -85,6 +94,10 @@ class LayeredCostmap {
   std::vector<uint8_t> static_;    // kFree / kLethal / kUnknown
   std::vector<uint8_t> obstacle_;  // kUnknown = no observation, kFree = seen free, kLethal = seen obstacle
   std::vector<uint8_t> prior_;     // empty, or kFree / kLethal from another costmap's static map
+  struct Contact {
+    double x, y, stamp;
+  };
+  std::vector<Contact> contacts_;  // world coordinates, so that a rolling or regrown grid keeps them in place
   CostGrid master_;
   std::vector<uint8_t> observed_;
 };
