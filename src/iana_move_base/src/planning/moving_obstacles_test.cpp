@@ -47,6 +47,17 @@ std::vector<Point2> Scan(const Point2& sensor, const std::vector<Circle>& circle
   return points;
 }
 
+// A 5 cm grid of width x height cells with its corner at (origin_x, origin_y) [m].
+GridGeometry Grid5cm(double origin_x, double origin_y, int width, int height) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.origin_x = origin_x;
+  g.origin_y = origin_y;
+  g.width = width;
+  g.height = height;
+  return g;
+}
+
 std::vector<Segment> Box(double cx, double cy, double half) {
   return {{cx - half, cy - half, cx + half, cy - half}, {cx + half, cy - half, cx + half, cy + half},
           {cx + half, cy + half, cx - half, cy + half}, {cx - half, cy + half, cx - half, cy - half}};
@@ -197,12 +208,7 @@ struct CorridorRun {
 
 CorridorRun RunCorridor(bool predict, double person_y) {
   const double kRobot = 0.18, kPerson = 0.22;
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.origin_x = -1.0;
-  g.origin_y = -1.5;
-  g.width = 220;
-  g.height = 60;
+  const GridGeometry g = Grid5cm(-1.0, -1.5, 220, 60);
   const std::vector<Segment> walls = {{-1.0, 1.25, 10.0, 1.25}, {-1.0, -1.25, 10.0, -1.25}};
   std::vector<Point2> plan;
   for (int i = 0; i <= 80; ++i) plan.push_back({0.1 * i, 0.0});
@@ -272,12 +278,7 @@ TEST(MovingObstacleTracker, WithoutPredictionTheSameEncounterEndsInContact) {
 // give way. Returns the smallest robot-person gap [m]. `config` decides whether the robot may yield.
 double RunStandingEncounter(const DwaConfig& config, double person_y, double person_vx) {
   const double kRobot = 0.18, kPerson = 0.22;
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.origin_x = -2.0;
-  g.origin_y = -1.5;
-  g.width = 80;
-  g.height = 60;
+  const GridGeometry g = Grid5cm(-2.0, -1.5, 80, 60);
   const std::vector<Segment> walls = {{-9.0, 1.25, 9.0, 1.25}, {-9.0, -1.25, 9.0, -1.25}};
   const std::vector<Point2> plan = {{0.0, 0.0}};
   DwaPlanner dwa(config);
@@ -333,12 +334,7 @@ TEST(MovingObstacleTracker, YieldsWhenThePersonsOwnEchoesBlockEveryArc) {
   // The robot drives at 0.4 m/s; a person front-right walks across its front towards its side (the thesis
   // configuration's imvs_office contact); her echoes in the costmap leave no collision-free arc in the dynamic
   // window (no in-place turn at this speed).
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.origin_x = -2.0;
-  g.origin_y = -2.0;
-  g.width = 80;
-  g.height = 80;
+  const GridGeometry g = Grid5cm(-2.0, -2.0, 80, 80);
   CostGrid grid;
   grid.Reset(g, kFree);
   const double px = 0.5, py = -0.3;
