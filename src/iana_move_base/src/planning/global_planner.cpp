@@ -17,41 +17,28 @@ const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-void BucketQueue::Reset(double base, double width) {
-  for (size_t b = 0; b <= used_ && b < buckets_.size(); ++b) buckets_[b].clear();
-  heap_.clear();
-  base_ = base;
-  width_ = width > 0.0 ? width : 1.0;
-  current_ = used_ = pending_ = 0;
+void RadixHeap::Reset(double first_key) {
+  for (std::vector<Entry>& b : buckets_) b.clear();
+  last_ = Bits(first_key);
+  size_ = 0;
 }
 
-void BucketQueue::Push(double key, int index) {
-  // A key below the current bucket cannot come from a consistent heuristic; it joins the current heap.
-  const size_t b = key <= base_ ? 0 : static_cast<size_t>((key - base_) / width_);
-  if (b <= current_) {
-    heap_.push_back({key, index});
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
-    return;
+bool RadixHeap::Pop(int* index) {
+  if (buckets_[0].empty()) {
+    if (size_ == 0) return false;
+    int b = 1;
+    while (buckets_[b].empty()) ++b;
+    std::vector<Entry>& from = buckets_[b];
+    uint64_t m = from.front().key;
+    for (const Entry& e : from) m = std::min(m, e.key);
+    // Every key of bucket b agrees with the new minimum above bit b, so each lands in a lower bucket.
+    last_ = m;
+    for (const Entry& e : from) buckets_[Bucket(e.key)].push_back(e);
+    from.clear();
   }
-  if (b >= buckets_.size()) buckets_.resize(std::max(b + 1, 2 * buckets_.size()));
-  buckets_[b].push_back({key, index});
-  used_ = std::max(used_, b);
-  ++pending_;
-}
-
-bool BucketQueue::Pop(int* index) {
-  while (heap_.empty()) {
-    if (pending_ == 0) return false;
-    ++current_;
-    if (current_ < buckets_.size() && !buckets_[current_].empty()) {
-      heap_.swap(buckets_[current_]);
-      pending_ -= heap_.size();
-      std::make_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
-    }
-  }
-  std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
-  *index = heap_.back().index;
-  heap_.pop_back();
+  *index = buckets_[0].back().index;
+  buckets_[0].pop_back();
+  --size_;
   return true;
 }
 
@@ -162,8 +149,7 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   uint8_t* parent = parent_dir_.data();
   gv[start_idx] = 0.0;
   state[start_idx] = open_stamp;
-  // One bucket per free straight step: the current heap holds only keys within one step of the minimum.
-  open_.Reset(heuristic(sx, sy), std::max(1.0, config_.neutral_cost));
+  open_.Reset(heuristic(sx, sy));
   open_.Push(heuristic(sx, sy), start_idx);
   const int neighbours = config_.connectivity == 4 ? 4 : 8;
   const int w = g.width;
@@ -245,7 +231,7 @@ void GlobalPlanner::DistancesFrom(const CostGrid& grid, int source, std::vector<
   const int w = g.width, neighbours = config_.connectivity == 4 ? 4 : 8;
   const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
   const uint8_t* cost = grid.cost.data();
-  open_.Reset(0.0, std::max(1.0, config_.neutral_cost));
+  open_.Reset(0.0);
   d[source] = 0.0;
   open_.Push(0.0, source);
   std::vector<uint8_t> done(g.Size(), 0);

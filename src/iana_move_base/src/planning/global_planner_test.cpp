@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -85,6 +86,48 @@ void AllPaths(const std::vector<Edge>& edges, int at, int goal, double cost, std
     AllPaths(edges, e.to, goal, cost + e.cost, seen, best);
     (*seen)[e.to] = false;
   }
+}
+
+TEST(RadixHeap, PopsInExactKeyOrderWhileKeysOnlyGrow) {
+  // Dijkstra-like use: every pushed key is at least the last popped one, many exact ties, keys spread over
+  // several octaves (they cross the heap's bucket boundaries). The pops must come out sorted, none lost.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> step(0.0, 300.0);
+  std::bernoulli_distribution tie(0.3);
+  for (int trial = 0; trial < 20; ++trial) {
+    RadixHeap heap;
+    std::vector<double> key;
+    heap.Reset(17.0);
+    heap.Push(17.0, 0);
+    key.push_back(17.0);
+    std::vector<double> popped;
+    int id;
+    while (heap.Pop(&id)) {
+      popped.push_back(key[id]);
+      if (key.size() < 5000) {
+        for (int c = 0; c < 3; ++c) {
+          key.push_back(tie(rng) ? key[id] : key[id] + step(rng) * (trial + 1));
+          heap.Push(key.back(), static_cast<int>(key.size()) - 1);
+        }
+      }
+    }
+    ASSERT_EQ(popped.size(), key.size());
+    EXPECT_TRUE(std::is_sorted(popped.begin(), popped.end())) << "trial " << trial;
+    EXPECT_EQ(heap.size(), 0u);
+  }
+  // A key an ulp below the last popped one (double rounding of a consistent heuristic) is not lost.
+  RadixHeap heap;
+  heap.Reset(100.0);
+  heap.Push(100.0, 1);
+  int id;
+  ASSERT_TRUE(heap.Pop(&id));
+  heap.Push(std::nextafter(100.0, 0.0), 2);
+  heap.Push(250.0, 3);
+  ASSERT_TRUE(heap.Pop(&id));
+  EXPECT_EQ(id, 2);
+  ASSERT_TRUE(heap.Pop(&id));
+  EXPECT_EQ(id, 3);
+  EXPECT_FALSE(heap.Pop(&id));
 }
 
 TEST(GlobalPlanner, OptimalAgainstBellmanFordOnRandomGrids) {

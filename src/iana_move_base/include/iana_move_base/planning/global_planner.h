@@ -3,6 +3,8 @@
 #ifndef IANA_MOVE_BASE_PLANNING_GLOBAL_PLANNER_H_
 #define IANA_MOVE_BASE_PLANNING_GLOBAL_PLANNER_H_
 
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -36,26 +38,42 @@ struct PlanResult {
   size_t expanded = 0;        // cells taken off the open list (for benchmarks)
 };
 
-// Open list for A*/Dijkstra with a consistent heuristic, whose popped keys never decrease: keys are binned
-// into buckets of `width`; only the current bucket is kept as a binary heap, later buckets are plain arrays
-// (O(1) push). Pops come out in exact key order, so the search stays optimal; the heap stays small.
-class BucketQueue {
+// Open list for A*/Dijkstra with a consistent heuristic, whose popped keys never decrease: a radix heap
+// (Ahuja, Mehlhorn, Orlin & Tarjan 1990) on the bit patterns of the non-negative double keys, which order
+// like the keys. An entry sits in the bucket named by the highest bit in which its key differs from the
+// last key popped; popping empties bucket 0 (keys equal to the last, most recently pushed first) and
+// otherwise re-files the smallest non-empty bucket around its minimum. Pops come out in exact key order;
+// push is O(1) and each entry is re-filed at most 64 times, without the sift-downs of the binary heap this
+// replaces (38 % of the search in perf). Keys below the last popped one are filed as equal to it (a
+// consistent heuristic never makes them; double rounding can, by an ulp); negative keys count as 0.
+class RadixHeap {
  public:
   struct Entry {
-    double key;
+    uint64_t key;
     int index;
-    bool operator>(const Entry& o) const { return key > o.key; }
   };
-  void Reset(double base, double width);
-  void Push(double key, int index);
+  // first_key: the smallest key that will be pushed.
+  void Reset(double first_key);
+  void Push(double key, int index) {
+    uint64_t k = Bits(key);
+    if (k < last_) k = last_;
+    buckets_[Bucket(k)].push_back({k, index});
+    ++size_;
+  }
   // False when empty.
   bool Pop(int* index);
+  size_t size() const { return size_; }
 
  private:
-  double base_ = 0.0, width_ = 1.0;
-  size_t current_ = 0, used_ = 0, pending_ = 0;  // pending_: entries in buckets after current_
-  std::vector<Entry> heap_;
-  std::vector<std::vector<Entry>> buckets_;  // kept between plans, so no allocation once warmed up
+  static uint64_t Bits(double key) {
+    uint64_t k = 0;
+    if (key > 0.0) std::memcpy(&k, &key, sizeof k);
+    return k;
+  }
+  int Bucket(uint64_t key) const { return key == last_ ? 0 : 64 - __builtin_clzll(key ^ last_); }
+  uint64_t last_ = 0;
+  size_t size_ = 0;
+  std::vector<Entry> buckets_[65];  // kept between plans, so no allocation once warmed up
 };
 
 class GlobalPlanner {
@@ -90,7 +108,7 @@ class GlobalPlanner {
   // Exact distances over the whole grid from `source` (step costs as in Plan, no escaping); +inf unreachable.
   void DistancesFrom(const CostGrid& grid, int source, std::vector<float>* dist);
 
-  BucketQueue open_;
+  RadixHeap open_;
   std::vector<std::vector<float>> landmarks_;  // distance from each landmark to every cell
   GridGeometry landmark_geometry_;
   unsigned run_ = 0;  // 1..126, state_ is cleared when it wraps
