@@ -56,3 +56,10 @@ window_room_area: 3.0            # m^2: less unknown than this there -> window (
 bump_escape_duration: 4.0        # s of random driving (it backs off first) after a bumper press on the way to a goal;
                                  # the goal fails (max_goal_failures in one area: given up). move_base ignores the
                                  # bumper and pushed into imvs_office's glass for 30 s at a time (150-250 s stuck)
+look_around_growth: 0.5          # m^2 the map must grow by when a goal chosen within 2 goal_reached_radius is reached;
+                                 # less, and it is not visited but answered by a look-around drive (once per place):
+                                 # lab_ipa ended "complete" at 8.4 % after 11 s (goal 0.13 m from a standing start)
+look_around_duration: 4.0        # s of random driving for it (SLAM adds scans per 0.2 m / 5 deg of motion)
+last_look: true                  # before COMPLETE, frontiers the seen-through rule hid get one visit each: a door into
+                                 # a room deeper than the A1's 6 m gives no return like glass (houseexpo_4fe5 "complete"
+                                 # at 57 %, the west door's frontier cut from 1.85 m to 0.30 m by the rule)

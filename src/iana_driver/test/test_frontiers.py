@@ -345,7 +345,7 @@ def test_explorer_counts_only_poses_older_than_seen_delay_and_a_standing_robot_p
         assert ex.update(g, (2.7, 1.5, 0.0), float(t)).kind == GOAL
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
                                                  complete_confirmations=1, goal_reached_radius=0.0,
-                                                 trail_spacing=0.1))
+                                                 trail_spacing=0.1, last_look=False))
     for t, (x, y) in enumerate(VIEWS):  # driving about in front of the window
         assert ex.update(g, (x, y, 0.0), float(t)).kind == GOAL
     assert ex.update(g, (2.7, 1.5, 0.0), 7.0).kind == GOAL          # the last poses are younger than 4 s
@@ -361,7 +361,7 @@ def test_goal_within_reached_radius_counts_as_reached():
     first = ex.update(g, (1.0, 1.5, 0.0), 0.0).goal
     near = (first[0] - 0.3, first[1], 0.0)
     dec = ex.update(g, near, 1.0)
-    assert ex.goals_reached == 1 and [xy for t, xy in ex.pending_visits] == [first]
+    assert ex.goals_reached == 1 and [xy for t, xy, _ in ex.pending_visits] == [first]
     assert dec.kind == GOAL and math.hypot(dec.goal[0] - first[0], dec.goal[1] - first[1]) > 1.0
     ex.update(g, near, 1.0 + ex.cfg.seen_delay)
     assert ex.visited.contains(first) and ex.pending_visits == []
@@ -467,3 +467,87 @@ def test_a_reached_goal_counts_as_visited_only_once_the_map_can_show_the_view_fr
         assert ex.update(g, (x, y, 0.0), t).kind == WAIT
     # the map never changed: the frontier stays like one behind glass and is given up
     assert ex.update(g, (x, y, 0.0), 20.0 + ex.cfg.seen_delay).kind == COMPLETE
+
+
+def standing_start_map(known_half=6):
+    """The first map of a standing robot (SLAM adds no scans until it moves or turns): a small known square."""
+    d = np.full((40, 40), -1, dtype=np.int16)
+    d[20 - known_half:20 + known_half, 20 - known_half:20 + known_half] = 0
+    return grid(d)
+
+
+def test_a_goal_beside_the_robot_reached_without_the_map_growing_is_not_visited_but_looked_around_from():
+    # lab_ipa, c6d306e: the first goal 0.13 m from the start was reported reached by move_base at once, the map
+    # did not grow, the frontier became visited and exploration ended "complete" at 8.4 % after 11 s
+    g, pose = standing_start_map(), (2.0, 2.0, 0.0)
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, complete_confirmations=1))
+    dec = ex.update(g, pose, 0.0)
+    assert dec.kind == GOAL and math.hypot(dec.goal[0] - 2.0, dec.goal[1] - 2.0) <= 2 * ex.cfg.goal_reached_radius
+    ex.goal_reached()
+    assert ex.update(g, pose, 1.0).kind == WAIT
+    dec = ex.update(g, pose, 1.0 + ex.cfg.seen_delay)
+    assert dec.kind == RANDOM and dec.duration == ex.cfg.look_around_duration
+    assert not ex.visited.points
+    ex.random_done()
+    # the same map again (the drive showed nothing): the frontier is still a goal, and a second idle reach at the
+    # same place counts as visited, so a closed nook cannot keep the robot looking around for ever
+    dec = ex.update(g, pose, 10.0)
+    assert dec.kind == GOAL
+    ex.goal_reached()
+    assert ex.update(g, pose, 10.0 + ex.cfg.seen_delay).kind == COMPLETE
+    assert len(ex.visited.points) == 1
+
+
+def test_a_goal_beside_the_robot_whose_reach_grew_the_map_is_visited_as_usual():
+    small, bigger, pose = standing_start_map(6), standing_start_map(12), (2.0, 2.0, 0.0)
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, complete_confirmations=1))
+    goal = ex.update(small, pose, 0.0).goal
+    ex.goal_reached()
+    # the robot turned at the goal: SLAM added scans, the known square grew from 1.44 to 5.76 m^2
+    dec = ex.update(bigger, pose, ex.cfg.seen_delay)
+    assert dec.kind != RANDOM and ex.visited.contains(goal) and not ex.looked_around.points
+
+
+def test_a_far_goal_reached_without_the_map_growing_is_visited_at_once():
+    # glass: a frontier the robot drove to and that stays is visited (Yamauchi); no look-around for it
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, complete_confirmations=1))
+    g, pose = open_room(), (1.0, 1.5, 0.0)
+    goal = ex.update(g, pose, 0.0).goal
+    assert math.hypot(goal[0] - 1.0, goal[1] - 1.5) > 2 * ex.cfg.goal_reached_radius
+    ex.goal_reached()
+    assert ex.update(g, goal + (0.0,), ex.cfg.seen_delay).kind == COMPLETE
+
+
+def test_a_frontier_hidden_as_seen_through_gets_one_visit_before_the_map_counts_as_closed():
+    # houseexpo_4fe5: a door into a room deeper than the lidar's range looks like glass (no return); the
+    # seen-through rule cut its frontier below min_frontier_size and exploration ended "complete" at 57 %
+    g = glass_room()
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
+                                                 complete_confirmations=1, goal_reached_radius=0.0,
+                                                 trail_spacing=0.1))
+    for t, (x, y) in enumerate(VIEWS):
+        ex.update(g, (x, y, 0.0), float(t))
+    dec = ex.update(g, (2.7, 1.5, 0.0), 10.0)
+    assert dec.kind == GOAL and len(dec.frontiers) == 1 and "last look" in dec.reason   # the "glass"
+    assert dec.goal[0] > 3.3                                        # at the window, beside column 40 (x 4.0)
+    ex.goal_reached()
+    at_goal = dec.goal + (0.0,)
+    assert ex.update(g, at_goal, 11.0).kind == WAIT                 # the map gets seen_delay s to show the view
+    # it stayed unknown: glass after all; visited, and the map is closed
+    assert ex.update(g, at_goal, 11.0 + ex.cfg.seen_delay).kind == COMPLETE
+
+
+def test_the_last_look_through_a_door_opens_the_room_behind_it():
+    g = glass_room()
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
+                                                 complete_confirmations=1, goal_reached_radius=0.0,
+                                                 trail_spacing=0.1))
+    for t, (x, y) in enumerate(VIEWS):
+        ex.update(g, (x, y, 0.0), float(t))
+    goal = ex.update(g, (2.7, 1.5, 0.0), 10.0).goal
+    ex.goal_reached()
+    # from the goal the lidar reached the room's walls: a bigger room, a new frontier further east
+    d = room(30, 90)
+    d[1:-1, 70:-1] = -1
+    dec = ex.update(grid(d), goal + (0.0,), 11.0 + ex.cfg.seen_delay)
+    assert dec.kind == GOAL and dec.goal[0] > 6.0

@@ -49,6 +49,9 @@ class FrontierExplorerConfig:
     trail_spacing: float = 0.25       # m between the remembered poses
     goal_reached_radius: float = 0.4  # m: this close to a frontier goal counts as reached (no fine positioning)
     bump_escape_duration: float = 4.0  # s of random driving (it backs off first) after a bump on the way to a goal
+    look_around_growth: float = 0.5   # m^2 the map must grow by when a goal chosen beside the robot is reached
+    look_around_duration: float = 4.0  # s of random driving when it did not (SLAM adds no scans of a standing robot)
+    last_look: bool = True            # before COMPLETE, frontiers hidden as seen-through get one visit each
     window_margin: float = 1.2        # m from the occupied cells' bounding box: a frontier there may be a window
     window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
     window_room_area: float = 3.0     # m^2: less unknown than this there, and it is a window (selection penalty)
@@ -59,7 +62,7 @@ class FrontierExplorerConfig:
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
                   "progress_distance", "blacklist_radius", "random_duration", "goal_search", "stuck_timeout",
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
-                  "goal_unknown_clearance", "goal_clearance", "bump_escape_duration",
+                  "goal_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
                   "window_margin", "window_radius", "window_room_area"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
@@ -102,7 +105,10 @@ class FrontierExplorer:
         self.rng = rng or random.Random()
         self.blacklist = Blacklist(config.blacklist_radius)   # failed goals, forgotten after a random drive
         self.visited = Blacklist(config.blacklist_radius)     # reached goals whose frontier stayed (glass)
-        self.pending_visits = []        # (t, (x, y)) reached goals, visited once seen_delay s old
+        self.pending_visits = []        # (t, (x, y), known cells when chosen or None) reached goals, visited later
+        self.looked_around = Blacklist(config.blacklist_radius)  # goals reached beside the robot, then driven off
+        self._known = 0                 # known cells of the last update's map
+        self._goal_known = 0            # known cells when the current goal was chosen
         self._now = 0.0                 # s, time of the last update (goal_reached has no clock)
         self.failures = Blacklist(config.blacklist_radius)    # every failed goal of the run, never forgotten
         self.given_up = Blacklist(config.blacklist_radius)    # areas failed max_goal_failures times
@@ -123,7 +129,8 @@ class FrontierExplorer:
         self.start = None               # (x, y) of the first update's pose, for the selection's start term
         self.bumps = 0                  # bumper presses on the way to goals
         self._bump_escape = False       # the next update backs off (RANDOM for bump_escape_duration)
-        self._escaping_bump = False     # the running random drive is such a back-off
+        self._escaping_bump = False     # the running random drive is such a back-off (or a look-around)
+        self._look_around = False       # the next update drives off: a goal beside the robot showed nothing new
 
     def _stuck(self, pose, now):
         """True once the robot has stayed within stuck_radius for stuck_timeout s (then the stay restarts)."""
@@ -154,7 +161,9 @@ class FrontierExplorer:
         # updates): move_base reports a goal chosen next to the robot reached within a second, before SLAM
         # published the view from there, and the frontier was dropped as if it stayed behind glass.
         if self.goal is not None:
-            self.pending_visits.append((self._now, self.goal))
+            # A goal chosen beside the robot proves nothing by being reached: it is judged by the map's growth.
+            beside = self._goal_start_distance <= 2.0 * self.cfg.goal_reached_radius
+            self.pending_visits.append((self._now, self.goal, self._goal_known if beside else None))
             self.goals_reached += 1
         self.goal = None
         self.fallbacks = 0
@@ -173,7 +182,7 @@ class FrontierExplorer:
     def random_done(self):
         """The random drive of a RANDOM decision is over."""
         if self._escaping_bump:
-            # a back-off of a few seconds: the robot stands where the goal failed, and the blacklist still holds
+            # a back-off or look-around of a few seconds: the robot stands where it was, the blacklist still holds
             self._escaping_bump = False
             return
         self.blacklist.clear()
@@ -185,18 +194,51 @@ class FrontierExplorer:
             return True
         return now - self._progress_time < self.cfg.progress_timeout
 
-    def _promote_visits(self, now):
-        """Reached goals seen_delay s old become visited; the younger ones, as a Blacklist."""
+    def _promote_visits(self, now, resolution):
+        """Reached goals seen_delay s old become visited; the younger ones, as a Blacklist.
+
+        A goal chosen beside the robot and reached without the map growing by look_around_growth is not visited
+        but answered by a look-around drive, once per place: from a standing start SLAM's map is a small disc,
+        move_base reports such a goal reached at once, and its frontier made visited was lab_ipa's only one
+        ("complete" at 8.4 % after 11 s)."""
         pending = Blacklist(self.cfg.blacklist_radius)
         keep = []
-        for t, xy in self.pending_visits:
-            if now - t >= self.cfg.seen_delay:
-                self.visited.add(xy)
-            else:
-                keep.append((t, xy))
+        for t, xy, known_then in self.pending_visits:
+            if now - t < self.cfg.seen_delay:
+                keep.append((t, xy, known_then))
                 pending.add(xy)
+            elif known_then is not None and (self._known - known_then) * resolution ** 2 < \
+                    self.cfg.look_around_growth and not self.looked_around.contains(xy):
+                self.looked_around.add(xy)
+                self._look_around = True
+            else:
+                self.visited.add(xy)
         self.pending_visits = keep
         return pending
+
+    def _hidden_frontiers(self, grid, pose, detect):
+        """The frontiers the seen-through rule dropped (detection without it), minus given-up areas."""
+        blocked, fallback = detect
+        found, _ = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold, self.cfg.robot_radius,
+                                    self.cfg.min_frontier_size, self.cfg.snap_radius, blocked, self.cfg.goal_search,
+                                    None, 0.0, self.cfg.seen_views, fallback)
+        found = [f for f in found if not self.given_up.contains(f.goal)]
+        if self.cfg.selection.window_penalty > 0:
+            mark_window_frontiers(grid, found, self.cfg.occupied_threshold, self.cfg.window_margin,
+                                  self.cfg.window_radius, self.cfg.window_room_area)
+        return found
+
+    def _closing_note(self, grid, pose):
+        """What the closed map still has (for the log): clusters without any goal cell (move_base's costmap,
+        the goal clearances) and frontiers that were visited."""
+        unfiltered, _ = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold, self.cfg.robot_radius,
+                                         self.cfg.min_frontier_size, self.cfg.snap_radius, None,
+                                         self.cfg.goal_search, None, 0.0, self.cfg.seen_views, None)
+        visited = [f for f in unfiltered if self.visited.contains(f.goal)]
+        return "; %d frontier clusters without a seen-through filter or goal rule, %d of them at visited goals%s" % (
+            len(unfiltered), len(visited), "".join(" [(%.2f, %.2f) %.2f m%s]" % (
+                f.centroid[0], f.centroid[1], f.size, " visited" if self.visited.contains(f.goal) else "")
+                for f in unfiltered[:8]))
 
     def update(self, grid, pose, now, costmap=None):
         """pose = (x, y, yaw) in the grid's frame (m, rad); now in s; costmap: move_base's global costmap as a
@@ -208,6 +250,7 @@ class FrontierExplorer:
                 >= self.cfg.trail_spacing:
             self.trail.append((now, pose[0], pose[1]))
         viewpoints = [(x, y) for t, x, y in self.trail if t <= now - self.cfg.seen_delay]
+        self._known = int(grid.data.size - np.count_nonzero(grid.unknown_mask()))
         blocked = blocked_by_costmap(grid, costmap, self.cfg.max_goal_cost) if costmap is not None else None
         fallback = blocked if blocked is not None else np.zeros(grid.data.shape, dtype=bool)
         if self.cfg.goal_unknown_clearance > 0:
@@ -264,10 +307,30 @@ class FrontierExplorer:
             self.goal_reached()
         if self.goal is not None and not self._check_progress(pose, now):
             self.goal_failed("no progress")
-        pending = self._promote_visits(now)
-        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal,
-                                 _Union(self.blacklist, self.visited, pending), self.rng, self.goal_centroid,
-                                 self.start)
+        detect = (blocked, fallback)
+        pending = self._promote_visits(now, grid.resolution)
+        if self._look_around:
+            self._look_around, self._escaping_bump = False, True
+            self.goal = None
+            return Decision(RANDOM, reason="a goal beside the robot was reached and the map did not grow: looking "
+                            "around", frontiers=frontiers, duration=self.cfg.look_around_duration)
+        skip = _Union(self.blacklist, self.visited, pending)
+        why = ""
+        chosen = select_frontier(self.cfg.selection, frontiers, pose, self.goal, skip, self.rng,
+                                 self.goal_centroid, self.start)
+        if chosen is None and self.cfg.last_look and not [f for f in frontiers if not self.visited.contains(f.goal)]:
+            # The seen-through rule cannot tell glass from a door into a room deeper than the lidar's 6 m: both
+            # give no return, and SLAM leaves such beams out. houseexpo_4fe5 ended "complete" at 57 % with the
+            # middle room's west door cut to below min_frontier_size by it (1.85 m without the rule, 0.30 m with
+            # it, offline on the final map). Before the map counts as closed each such frontier gets one visit:
+            # from a door the rooms behind it come into range; at glass the goal is reached (or bumped) and the
+            # frontier stays, visited like any other.
+            hidden = self._hidden_frontiers(grid, pose, detect)
+            chosen = select_frontier(self.cfg.selection, hidden, pose, self.goal, skip, self.rng,
+                                     self.goal_centroid, self.start)
+            if chosen is not None or [f for f in hidden if pending.contains(f.goal)]:
+                frontiers = self.frontiers = hidden
+                why = "last look at a frontier the seen-through rule hid"
         if chosen is None:
             self.goal = None
             left = [f for f in frontiers if not self.visited.contains(f.goal)]
@@ -284,7 +347,7 @@ class FrontierExplorer:
                 given_up = len(self.given_up.points)
                 return Decision(COMPLETE, reason="no reachable frontier left" + (
                     " (%d goal areas given up after %d failures each)" % (given_up, self.cfg.max_goal_failures)
-                    if given_up else ""), frontiers=frontiers)
+                    if given_up else "") + self._closing_note(grid, pose), frontiers=frontiers)
             if self.fallbacks >= self.cfg.max_random_fallbacks:
                 return Decision(STUCK, reason="%d frontiers left, none reachable after %d random drives"
                                 % (len(frontiers), self.fallbacks), frontiers=frontiers)
@@ -298,9 +361,10 @@ class FrontierExplorer:
                 self.goals_sent += 1
                 self._best_distance, self._progress_time = None, now
                 self._goal_start_distance = math.hypot(pose[0] - chosen.goal[0], pose[1] - chosen.goal[1])
+                self._goal_known = self._known
             else:
                 self._best_distance = None      # the same frontier moved its goal: measure progress to the new one
             self.goal = chosen.goal
             self._check_progress(pose, now)
         self.goal_centroid = chosen.centroid
-        return Decision(GOAL, goal=self.goal, frontiers=frontiers)
+        return Decision(GOAL, goal=self.goal, frontiers=frontiers, reason=why)

@@ -239,8 +239,8 @@ class FrontierExplorerNode:
                         x, y = decision.goal
                         self._send_move_base(decision.goal, math.atan2(y - pose[1], x - pose[0]))
                         self.sent_goal = decision.goal
-                        rospy.loginfo("frontier_explorer: goal (%.2f, %.2f), %d frontiers", x, y,
-                                      len(decision.frontiers))
+                        rospy.loginfo("frontier_explorer: goal (%.2f, %.2f), %d frontiers%s", x, y,
+                                      len(decision.frontiers), (": " + decision.reason) if decision.reason else "")
                     state = self.move_base.get_state()
                     if state == GoalStatus.SUCCEEDED:
                         self.mb_goal_active = False

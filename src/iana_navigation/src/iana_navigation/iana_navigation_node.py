@@ -11,10 +11,15 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 import iana_msgs.msg as msg
 from iana_navigation.arbiter import DriverArbiter
+from iana_navigation.downstream import run_goal
 from iana_navigation.results import goto_error_code, pose_is_valid
 
-TERMINAL = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.REJECTED, GoalStatus.PREEMPTED,
-            GoalStatus.RECALLED, GoalStatus.LOST)
+
+class _RosClock:
+    """rospy's (simulated) time for run_goal."""
+    now = staticmethod(rospy.get_time)
+    sleep = staticmethod(rospy.sleep)
+    is_shutdown = staticmethod(rospy.is_shutdown)
 
 
 class NavigationNode:
@@ -22,6 +27,7 @@ class NavigationNode:
         self.server_timeout = float(rospy.get_param("~server_timeout", 5.0))
         self.handover_timeout = float(rospy.get_param("~handover_timeout", 10.0))
         self.poll_period = float(rospy.get_param("~poll_period", 0.05))
+        self.result_timeout = float(rospy.get_param("~result_timeout", 2.0))
         self.arbiter = DriverArbiter()
         self.base_frame = rospy.get_param("~base_frame", "base_footprint")
         self.tf = tf2_ros.Buffer()
@@ -59,20 +65,13 @@ class NavigationNode:
             if not client.wait_for_server(rospy.Duration(self.server_timeout)):
                 return "unavailable", None, "action server %s not running" % client.action_client.ns
             rospy.loginfo("iana_navigation: %s drives", name)
-            client.send_goal(goal, feedback_cb=feedback)
-            while not rospy.is_shutdown():
-                if server.is_preempt_requested() or lease.stop_requested:
-                    client.cancel_goal()
-                    end = rospy.Time.now() + rospy.Duration(self.handover_timeout)
-                    while client.get_state() not in TERMINAL and rospy.Time.now() < end:
-                        rospy.sleep(self.poll_period)
-                    why = "cancelled" if server.is_preempt_requested() else "preempted by another navigation goal"
-                    return "preempted", client.get_result(), why
-                if client.get_state() in TERMINAL:
-                    return client.get_state(), client.get_result(), client.get_goal_status_text()
-                rospy.sleep(self.poll_period)
-            client.cancel_goal()
-            return "preempted", None, "shutdown"
+
+            def stop_reason():
+                if server.is_preempt_requested():
+                    return "cancelled"
+                return "preempted by another navigation goal" if lease.stop_requested else None
+            return run_goal(client, goal, feedback, stop_reason, _RosClock(), self.poll_period,
+                            self.handover_timeout, self.result_timeout)
         finally:
             self.arbiter.release(lease)
 
