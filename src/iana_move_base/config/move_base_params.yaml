@@ -48,3 +48,7 @@ moving_obstacles:
 
 bumper:
   mark_distance: 0.03   # [m] beyond robot_radius: a pressed bumper's obstacle is marked at 0.21 m from the centre
+  # [m] a contact point within a tracked mover's radius + this is that mover (a person walked into the robot) and is
+  # not marked: a person's touch would otherwise close a door or corridor to later goals for keep_time (120 s).
+  # The mover's centroid is its visible arc, within its radius of the contact; the side marks are 7 cm off the middle.
+  mover_margin: 0.15

@@ -176,6 +176,14 @@ double DwaPlanner::MoverGap(const std::vector<Pose2>& traj, bool* rejected) cons
         return best;
       }
     }
+  }
+  return LaneGap(end);
+}
+
+double DwaPlanner::LaneGap(const Pose2& end) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const MovingObstacle& m : movers_) {
+    const double reach = config_.robot_radius + m.radius;
     std::vector<Point2> lane = {{m.x, m.y}, {m.x + m.vx * config_.mover_horizon, m.y + m.vy * config_.mover_horizon}};
     best = std::min(best, DistanceToPolyline(lane, 0, 1, end.x, end.y) - reach);
   }
@@ -214,13 +222,22 @@ bool DwaPlanner::Yield(const CostGrid& costmap, const Pose2& pose, const Velocit
   const double w_lo = clamp(current.w - config_.acc_lim_theta * kReach, -config_.max_vel_theta, config_.max_vel_theta);
   const double w_hi = clamp(current.w + config_.acc_lim_theta * kReach, -config_.max_vel_theta, config_.max_vel_theta);
   constexpr int kNv = 7, kNw = 11;
-  // Gaps beyond mover_comfort are all good enough; among them (and among equal gaps) the least reversing and the
-  // motion closest to `preferred` (the best scored arc, or standing) win, by centimetre-sized tie-breaks.
-  auto key = [this, &preferred](double gap, double v, double w) {
-    return std::min(gap, config_.mover_comfort) - 0.1 * std::max(0.0, -v) - 0.02 * std::fabs(v - preferred.v) -
-           0.01 * std::fabs(w - preferred.w);
+  // First keep mover_clearance over the horizon; among the motions that do, the gap (capped at mover_comfort: more
+  // is all good enough) plus the end's gap to the movers' lanes (capped alike), as DWA's arc scoring measures it.
+  // Without the lane, running ahead of a faster walker at max_vel_x keeps mover_comfort for the 3 s horizon, ties
+  // with stepping out of his lane and wins the tie-break; he catches up after the horizon (imvs_office, session 5).
+  // Then the least reversing and the motion closest to `preferred` (the best scored arc, or standing) win, by
+  // centimetre-sized tie-breaks.
+  const double comfort = config_.mover_comfort;
+  auto tie_break = [this, &preferred](double v, double w) {
+    return 0.1 * std::max(0.0, -v) + 0.02 * std::fabs(v - preferred.v) + 0.01 * std::fabs(w - preferred.w);
   };
-  double best_key = std::min(std::max(stand_gap, gap_to_beat), config_.mover_comfort) + 0.01;
+  auto safety = [this, comfort](double gap, double lane) {
+    if (gap < config_.mover_clearance) return gap - 2.0 * comfort - 1.0;  // below every motion that keeps clearance
+    return std::min(gap, comfort) + std::min(lane, comfort);
+  };
+  // Standing (and the arc, `gap_to_beat`) fall short of the clearance here, so the lane does not count for them.
+  double best_key = safety(std::max(stand_gap, gap_to_beat), LaneGap(pose)) + 0.01;
   bool found = false;
   std::vector<Pose2> traj;
   for (int iv = 0; iv < kNv; ++iv) {
@@ -230,7 +247,7 @@ bool DwaPlanner::Yield(const CostGrid& costmap, const Pose2& pose, const Velocit
       if (std::fabs(v) < 1e-3 && std::fabs(w) < config_.min_in_place_vel_theta) continue;  // stalls the base
       int max_cost = 0;
       if (!SimulateFor(horizon, costmap, pose, {v, w}, &traj, &max_cost)) continue;
-      const double k = key(PredictedGap(traj, horizon, horizon), v, w);
+      const double k = safety(PredictedGap(traj, horizon, horizon), LaneGap(traj.back())) - tie_break(v, w);
       if (k > best_key) {
         best_key = k;
         found = true;

@@ -188,4 +188,20 @@ std::vector<MovingObstacle> MovingObstacleTracker::Movers() const {
   return movers;
 }
 
+std::vector<Point2> ContactsNotOnMovers(const std::vector<Point2>& points, const std::vector<MovingObstacle>& movers,
+                                        double margin) {
+  std::vector<Point2> kept;
+  for (const Point2& p : points) {
+    bool explained = false;
+    for (const MovingObstacle& m : movers) {
+      if (std::hypot(p.x - m.x, p.y - m.y) <= m.radius + margin) {
+        explained = true;
+        break;
+      }
+    }
+    if (!explained) kept.push_back(p);
+  }
+  return kept;
+}
+
 }  // namespace iana_move_base

@@ -359,6 +359,117 @@ TEST(MovingObstacleTracker, YieldsWhenThePersonsOwnEchoesBlockEveryArc) {
   EXPECT_GT(dwa.PredictedGap(r.best_trajectory, 3.0, 3.0), dwa.PredictedGap({{0.0, 0.0, 0.0}}, 0.0, 3.0));
 }
 
+// imvs_office's two session-5 contacts: the robot drives east along a 2.5 m corridor to a goal 8 m away and a
+// person walks the same way at 0.9 m/s from 2.5 m behind, faster than the robot's 0.5 m/s, and does not give way.
+// The simulator's people do not react, so the robot must leave the person's lane. Returns the smallest gap while
+// the robot was commanded to move, the smallest gap overall [m], and the lateral offset [m] of the first yield's
+// end from the person's lane centre (NaN if it never yielded).
+struct OvertakenRun {
+  double min_gap = std::numeric_limits<double>::infinity();
+  double first_yield_offset = std::numeric_limits<double>::quiet_NaN();
+};
+
+OvertakenRun RunOvertaken(double person_y) {
+  const double kRobot = 0.18, kPerson = 0.22, kVx = 0.9, kX0 = -2.5;
+  const GridGeometry g = Grid5cm(-4.0, -1.5, 300, 60);
+  const std::vector<Segment> walls = {{-9.0, 1.25, 12.0, 1.25}, {-9.0, -1.25, 12.0, -1.25}};
+  std::vector<Point2> plan;
+  for (int i = 0; i <= 80; ++i) plan.push_back({0.1 * i, 0.0});
+  DwaPlanner dwa{DwaConfig()};
+  MovingObstacleTracker tracker;
+  Pose2 robot{0.0, 0.0, 0.0};
+  Velocity vel;
+  InflationConfig inflation;
+  OvertakenRun run;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 0.1 * k;
+    const Circle person{kX0 + kVx * t, person_y, kPerson};
+    const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
+    CostGrid grid;
+    grid.Reset(g, kFree);
+    for (int mx = 0; mx < g.width; ++mx) {
+      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+    for (const Point2& p : scan) {
+      int mx, my;
+      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
+    }
+    Inflate(inflation, &grid);
+    tracker.Update(t, {robot.x, robot.y}, scan);
+    dwa.SetMovers(tracker.Movers());
+    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    vel = r.ok ? r.cmd : Velocity();
+    if (r.yielding && std::isnan(run.first_yield_offset)) {
+      run.first_yield_offset = std::fabs(r.best_trajectory.back().y - person_y);
+    }
+    for (int s = 0; s < 10; ++s) {
+      const double dt = 0.01, tt = t + s * dt;
+      Pose2 next = robot;
+      next.x += vel.v * dt * std::cos(robot.yaw);
+      next.y += vel.v * dt * std::sin(robot.yaw);
+      next.yaw += vel.w * dt;
+      const double gap_next = std::hypot(next.x - (kX0 + kVx * tt), next.y - person_y) - kRobot - kPerson;
+      if (gap_next >= 0.0) robot = next;  // the simulator lets an overlapped robot only increase the gap
+      run.min_gap = std::min(run.min_gap, std::hypot(robot.x - (kX0 + kVx * tt), robot.y - person_y) - kRobot - kPerson);
+    }
+    if (kX0 + kVx * t > robot.x + 3.0) break;  // he has passed
+  }
+  return run;
+}
+
+TEST(MovingObstacleTracker, AFasterWalkerFromBehindIsLetPastByLeavingHisLane) {
+  for (double person_y : {0.0, 0.15, -0.15}) {
+    const OvertakenRun run = RunOvertaken(person_y);
+    EXPECT_GT(run.min_gap, 0.0) << "person at y " << person_y;
+    // Out of his lane: the yield's end is further from his lane's centre than robot + person radii (0.22 + 0.22).
+    ASSERT_FALSE(std::isnan(run.first_yield_offset)) << "person at y " << person_y << ": never yielded";
+    EXPECT_GT(run.first_yield_offset, 0.44) << "person at y " << person_y;
+  }
+}
+
+TEST(MovingObstacleTracker, AtItsGoalTheRobotStepsOutOfAFasterWalkersLaneInsteadOfRunningAhead) {
+  // The robot stands at its goal in a 2.5 m corridor facing east; a person 2.5 m behind walks east at 0.9 m/s.
+  // Running ahead at 0.5 m/s keeps more than mover_comfort from him for the 3 s horizon, and so, with the gap
+  // capped at mover_comfort, tied with stepping aside; he catches up after the horizon (imvs_office, session 5).
+  const GridGeometry g = Grid5cm(-4.0, -1.5, 160, 60);
+  CostGrid grid;
+  grid.Reset(g, kFree);
+  for (int mx = 0; mx < g.width; ++mx) {
+    for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
+  }
+  InflationConfig inflation;
+  Inflate(inflation, &grid);
+  for (double person_y : {0.0, 0.15, -0.15}) {
+    DwaPlanner dwa{DwaConfig()};
+    const MovingObstacle walker{-2.5, person_y, 0.9, 0.0, 0.22};
+    dwa.SetMovers({walker});
+    const DwaResult r = dwa.ComputeVelocity(grid, {0.0, 0.0, 0.0}, {}, {{0.0, 0.0}}, 0.0);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.yielding) << "person at y " << person_y;
+    bool rejected = false;
+    // The gap of the yield's end to his lane (as DWA's arc scoring measures it): positive = out of his way.
+    EXPECT_GT(dwa.MoverGap(r.best_trajectory, &rejected), 0.0) << "person at y " << person_y << ", cmd " << r.cmd.v
+                                                               << " m/s " << r.cmd.w << " rad/s";
+  }
+}
+
+TEST(MovingObstacleTracker, ABumperContactWhereAMoverIsIsNotAnObstacle) {
+  // The robot at the origin facing east; its centre bumper's three marks 0.21 m out, at 0 and +-20 deg.
+  std::vector<Point2> marks;
+  for (double a : {-M_PI / 9.0, 0.0, M_PI / 9.0}) marks.push_back({0.21 * std::cos(a), 0.21 * std::sin(a)});
+  // A person who walked into the front: his tracked centroid is the visible arc, a little in front of the contact.
+  const MovingObstacle person{0.3, 0.0, -0.9, 0.0, 0.22};
+  EXPECT_TRUE(ContactsNotOnMovers(marks, {person}, 0.15).empty());
+  // Glass (no mover there) and a person walking by 1 m to the side: every mark stays.
+  EXPECT_EQ(ContactsNotOnMovers(marks, {}, 0.15).size(), 3u);
+  EXPECT_EQ(ContactsNotOnMovers(marks, {{0.2, 1.0, 0.9, 0.0, 0.22}}, 0.15).size(), 3u);
+  // A person grazing the left edge explains the left mark only.
+  const std::vector<Point2> kept = ContactsNotOnMovers(marks, {{0.2, 0.27, 0.0, 0.9, 0.22}}, 0.0);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_LT(kept[0].y, 0.0);
+  EXPECT_NEAR(kept[1].y, 0.0, 1e-9);
+}
+
 TEST(MovingObstacleTracker, WithoutYieldingTheStandingRobotIsWalkedInto) {
   DwaConfig standing;
   standing.evade_horizon = 0.0;  // no mover can reach the robot within 0 s: it never yields

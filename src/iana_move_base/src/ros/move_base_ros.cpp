@@ -144,6 +144,11 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   scan_sub_ = nh.subscribe("scan", 2, &MoveBaseRos::OnScan, this);
   odom_sub_ = nh.subscribe("odom", 5, &MoveBaseRos::OnOdom, this);
   pnh.param("bumper/mark_distance", bumper_mark_distance_, bumper_mark_distance_);
+  pnh.param("bumper/mover_margin", bumper_mover_margin_, bumper_mover_margin_);
+  if (!(bumper_mover_margin_ >= 0.0) || bumper_mover_margin_ > 0.5) {
+    ROS_ERROR("bumper/mover_margin %.3f m must be in [0, 0.5]; using 0.15", bumper_mover_margin_);
+    bumper_mover_margin_ = 0.15;
+  }
   if (!(bumper_mark_distance_ >= 0.0) || bumper_mark_distance_ > 0.2) {
     ROS_ERROR("bumper/mark_distance %.3f m must be in [0, 0.2]; using 0.03", bumper_mark_distance_);
     bumper_mark_distance_ = 0.03;
@@ -309,6 +314,40 @@ void MoveBaseRos::OnBumper(const iana_msgs::BumperEvent::ConstPtr& event) {
   std::vector<Point2> points;
   for (const double offset : {-M_PI / 9.0, 0.0, M_PI / 9.0}) {
     points.push_back({r * std::cos(centre + offset), r * std::sin(centre + offset)});
+  }
+  if (track_movers_) {
+    // A walking person who touched the robot is no lasting obstacle: his echo is at the contact point.
+    geometry_msgs::TransformStamped robot;
+    try {
+      robot = tf_buffer_.lookupTransform(local_costmap_->global_frame(), base_frame_, ros::Time(0));
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN("move_base: no TF to check a bumper contact against the movers (%s); marking it", e.what());
+    }
+    if (!robot.header.frame_id.empty()) {
+      tf2::Transform t;
+      tf2::fromMsg(robot.transform, t);
+      std::vector<Point2> in_local;
+      for (const Point2& p : points) {
+        const tf2::Vector3 v = t * tf2::Vector3(p.x, p.y, 0.0);
+        in_local.push_back({v.x(), v.y()});
+      }
+      const std::vector<Point2> unexplained = ContactsNotOnMovers(in_local, tracker_.Movers(), bumper_mover_margin_);
+      if (unexplained.size() < points.size()) {
+        std::vector<Point2> kept;
+        for (size_t i = 0; i < points.size(); ++i) {
+          for (const Point2& u : unexplained) {
+            if (u.x == in_local[i].x && u.y == in_local[i].y) {
+              kept.push_back(points[i]);
+              break;
+            }
+          }
+        }
+        ROS_WARN("move_base: %s bumper pressed by a moving obstacle (a person): %zu of %zu contact points not marked",
+                 name, points.size() - kept.size(), points.size());
+        points.swap(kept);
+        if (points.empty()) return;
+      }
+    }
   }
   const int local = local_costmap_->AddContacts(points);
   const int global = global_costmap_->AddContacts(points);

@@ -89,6 +89,8 @@ class MoveBaseRos {
   actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction> server_;
   ros::Publisher cmd_pub_, plan_pub_, goal_pub_, action_goal_pub_, local_plan_pub_;
   ros::Subscriber simple_goal_sub_, scan_sub_, odom_sub_, bumper_sub_;
+  // [m] beyond a tracked mover's radius: a bumper contact point this close to it is the mover, not marked
+  double bumper_mover_margin_ = 0.15;
   double bumper_mark_distance_ = 0.03;  // [m] beyond robot_radius: where a pressed bumper's obstacle is marked
   ros::ServiceServer make_plan_srv_, clear_srv_;
   ros::Timer control_timer_;

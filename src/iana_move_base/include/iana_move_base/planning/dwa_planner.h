@@ -104,6 +104,9 @@ class DwaPlanner {
   // movers' lanes; +inf without movers. `*rejected`: along `traj` the robot comes within mover_clearance of a
   // mover's predicted disc (or, if it already was at the start, closer than it was).
   double MoverGap(const std::vector<Pose2>& traj, bool* rejected) const;
+  // Smallest gap [m] between the robot's disc at `end` and the movers' lanes (the stretch each walks within
+  // mover_horizon); +inf without movers.
+  double LaneGap(const Pose2& end) const;
   // Smallest gap [m] between the robot's disc and any mover's predicted disc over [0, horizon], the robot following
   // `traj` (poses `duration` / (size - 1) apart) and then standing at its end; +inf without movers.
   double PredictedGap(const std::vector<Pose2>& traj, double duration, double horizon) const;

@@ -81,6 +81,12 @@ class MovingObstacleTracker {
   double last_stamp_ = 0.0;
 };
 
+// The bumper contact points [m] that no mover explains: a point within `margin` [m] of a mover's disc (centroid,
+// radius) is a person who touched the robot, and marking it as a lasting obstacle would close a corridor or a door
+// to later goals for the bumper layer's keep time after he has walked on. Same frame for points and movers.
+std::vector<Point2> ContactsNotOnMovers(const std::vector<Point2>& points, const std::vector<MovingObstacle>& movers,
+                                        double margin);
+
 }  // namespace iana_move_base
 
 #endif  // IANA_MOVE_BASE_PLANNING_MOVING_OBSTACLES_H_
