@@ -13,6 +13,9 @@ progress_timeout: 20.0           # s without 0.2 m of progress -> blacklist (exp
 progress_distance: 0.2           # m
 blacklist_radius: 0.5            # m: ~ frontier_exploration's blacklist box
 random_duration: 15.0            # s of random driving per fallback (thesis code: 30 s; shorter returns sooner)
+off_map_duration: 5.0            # s of random driving when the robot stands on unknown/occupied cells (about 1 m gets
+                                 # it back onto the map; both random-explorer contacts of lab_ipa and houseexpo_4fe5 on
+                                 # fdfa01e came 11-13 s into such drives when they lasted random_duration)
 max_random_fallbacks: 3          # consecutive fallbacks with frontiers left before the goal fails as STUCK
 selection:
   strategy: cost                 # cost | nearest (thesis "closest") | random (thesis "random", size-weighted)
@@ -62,4 +65,8 @@ look_around_growth: 0.5          # m^2 the map must grow by when a goal chosen w
 look_around_duration: 4.0        # s of random driving for it (SLAM adds scans per 0.2 m / 5 deg of motion)
 last_look: true                  # before COMPLETE, frontiers the seen-through rule hid get one visit each: a door into
                                  # a room deeper than the A1's 6 m gives no return like glass (houseexpo_4fe5 "complete"
-                                 # at 57 %, the west door's frontier cut from 1.85 m to 0.30 m by the rule)
+                                 # at 57 %, the west door's frontier cut from 1.85 m to 0.30 m by the rule); then each
+                                 # visited frontier that is no window gets one probe: a goal on the cell next to it
+                                 # (costmap only, no clearances), reached within probe_reached_radius, then a
+                                 # look-around drive (the random explorer goes straight on first: into the doorway)
+probe_reached_radius: 0.15       # m (houseexpo: the west door's frontier was visited from a goal 0.4 m before it)

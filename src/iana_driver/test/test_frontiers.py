@@ -190,7 +190,8 @@ def test_no_progress_blacklists_the_goal():
 
 def test_robot_off_the_map_asks_for_random_driving():
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2))
-    assert ex.update(open_room(), (50.0, 50.0, 0.0), 0.0).kind == RANDOM
+    dec = ex.update(open_room(), (50.0, 50.0, 0.0), 0.0)
+    assert dec.kind == RANDOM and dec.duration == ex.cfg.off_map_duration < ex.cfg.random_duration
 
 
 def test_coverage_against_ground_truth():
@@ -458,6 +459,18 @@ def test_goal_of_a_no_return_wedge_lies_beside_its_middle_not_at_its_tip():
     assert g.data[r, c] == 0 and ex.frontiers[0].path_distance > 1.5
 
 
+def after_probes(ex, g, pose, t, dec):
+    """The decision after the probes of visited frontiers (each reached at once, look-around, same map again)."""
+    while dec.kind == GOAL and dec.reason.startswith("probe"):
+        ex.goal_reached()
+        t += 1.0
+        assert ex.update(g, pose, t).kind == RANDOM              # drives off from the doorway
+        ex.random_done()
+        t += 1.0
+        dec = ex.update(g, pose, t)
+    return dec
+
+
 def test_a_reached_goal_counts_as_visited_only_once_the_map_can_show_the_view_from_it():
     g, (x, y) = no_return_wedge_map()
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.25, complete_confirmations=1))
@@ -465,8 +478,11 @@ def test_a_reached_goal_counts_as_visited_only_once_the_map_can_show_the_view_fr
     ex.goal_reached()                           # move_base: reached; SLAM's next map is up to 2 s away
     for t in (21.0, 22.0, 23.0):
         assert ex.update(g, (x, y, 0.0), t).kind == WAIT
-    # the map never changed: the frontier stays like one behind glass and is given up
-    assert ex.update(g, (x, y, 0.0), 20.0 + ex.cfg.seen_delay).kind == COMPLETE
+    # the map never changed: the frontier stays like one behind glass and is visited; after one probe of the
+    # doorway (the wedge is no window: the room's walls surround it) the map counts as closed
+    dec = ex.update(g, (x, y, 0.0), 20.0 + ex.cfg.seen_delay)
+    assert dec.kind == GOAL and dec.reason.startswith("probe") and ex.visited.points
+    assert after_probes(ex, g, (x, y, 0.0), 30.0, dec).kind == COMPLETE and ex.probes == 1
 
 
 def standing_start_map(known_half=6):
@@ -494,8 +510,8 @@ def test_a_goal_beside_the_robot_reached_without_the_map_growing_is_not_visited_
     dec = ex.update(g, pose, 10.0)
     assert dec.kind == GOAL
     ex.goal_reached()
-    assert ex.update(g, pose, 10.0 + ex.cfg.seen_delay).kind == COMPLETE
-    assert len(ex.visited.points) == 1
+    dec = after_probes(ex, g, pose, 20.0, ex.update(g, pose, 10.0 + ex.cfg.seen_delay))
+    assert dec.kind == COMPLETE and len(ex.visited.points) == 1
 
 
 def test_a_goal_beside_the_robot_whose_reach_grew_the_map_is_visited_as_usual():
@@ -533,8 +549,9 @@ def test_a_frontier_hidden_as_seen_through_gets_one_visit_before_the_map_counts_
     ex.goal_reached()
     at_goal = dec.goal + (0.0,)
     assert ex.update(g, at_goal, 11.0).kind == WAIT                 # the map gets seen_delay s to show the view
-    # it stayed unknown: glass after all; visited, and the map is closed
-    assert ex.update(g, at_goal, 11.0 + ex.cfg.seen_delay).kind == COMPLETE
+    # it stayed unknown: visited; this "glass" is inside the walls (no window): one probe, then the map is closed
+    dec = after_probes(ex, g, at_goal, 20.0, ex.update(g, at_goal, 11.0 + ex.cfg.seen_delay))
+    assert dec.kind == COMPLETE and ex.probes == 1
 
 
 def test_the_last_look_through_a_door_opens_the_room_behind_it():
@@ -551,3 +568,46 @@ def test_the_last_look_through_a_door_opens_the_room_behind_it():
     d[1:-1, 70:-1] = -1
     dec = ex.update(grid(d), goal + (0.0,), 11.0 + ex.cfg.seen_delay)
     assert dec.kind == GOAL and dec.goal[0] > 6.0
+
+
+def deep_room_behind_a_door():
+    """A room, and west of its west wall a room deeper than the lidar's range behind a 1.8 m door: the beams through
+    the door gave no return, so the cells behind the door line are unknown (houseexpo_4fe5's west door)."""
+    d = np.full((60, 120), -1, dtype=np.int16)
+    d[10:50, 60:110] = 0
+    d[10, 60:110] = d[49, 60:110] = d[10:50, 109] = 100
+    d[10:50, 60] = 100
+    d[26:44, 60] = 0                    # the door (18 cells), unknown beyond
+    d[11:14, 20:60] = 100               # a wall of the deep room the lidar reached through the door (the wedge)
+    return grid(d)
+
+
+def test_a_visited_door_frontier_that_is_no_window_gets_a_probe_to_the_doorway_then_a_drive_off():
+    g = deep_room_behind_a_door()
+    pose = (8.0, 3.5, 0.0)
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, complete_confirmations=1))
+    dec = ex.update(g, pose, 0.0)
+    assert dec.kind == GOAL and len(dec.frontiers) == 1 and not dec.frontiers[0].window
+    goal = dec.goal
+    assert goal[0] > 6.2                                            # goal_unknown_clearance: 0.3 m before the door
+    ex.goal_reached()
+    at_goal = goal + (3.1,)
+    dec = ex.update(g, at_goal, ex.cfg.seen_delay)                   # visited, nothing else: a probe
+    assert dec.kind == GOAL and dec.reason.startswith("probe") and ex.visited.contains(goal)
+    probe = dec.goal
+    assert probe[0] < goal[0] - 0.15 and probe[0] < 6.1              # in the doorway: the cell next to the frontier
+    assert ex.update(g, (probe[0] + 0.3, probe[1], 3.1), 5.0).goal == probe   # 0.3 m off is not reached
+    dec = ex.update(g, (probe[0] + 0.1, probe[1], 3.1), 6.0)          # reached within probe_reached_radius
+    assert dec.kind == RANDOM and dec.duration == ex.cfg.look_around_duration
+    ex.random_done()
+    # the drive off showed nothing: no second probe of the same door
+    assert ex.update(g, at_goal, 20.0).kind == COMPLETE and ex.probes == 1
+
+
+def test_a_window_frontier_is_not_probed():
+    # open_room's opening is in its outer wall: the building's edge, glass; visited, no probe, complete
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=0.0, complete_confirmations=1))
+    g, pose = open_room(), (1.0, 1.5, 0.0)
+    goal = ex.update(g, pose, 0.0).goal
+    ex.goal_reached()
+    assert ex.update(g, goal + (0.0,), ex.cfg.seen_delay).kind == COMPLETE and ex.probes == 0

@@ -33,6 +33,7 @@ class FrontierExplorerConfig:
     progress_distance: float = 0.2    # m
     blacklist_radius: float = 0.5     # m
     random_duration: float = 15.0     # s of random driving per fallback
+    off_map_duration: float = 5.0     # s of random driving when the robot stands on unknown/occupied cells
     max_random_fallbacks: int = 3     # consecutive fallbacks with frontiers left before STUCK
     complete_confirmations: int = 3   # consecutive updates without a frontier before COMPLETE (WAIT before)
     max_goal_failures: int = 2        # a goal area that failed this often is given up for the whole run
@@ -51,7 +52,9 @@ class FrontierExplorerConfig:
     bump_escape_duration: float = 4.0  # s of random driving (it backs off first) after a bump on the way to a goal
     look_around_growth: float = 0.5   # m^2 the map must grow by when a goal chosen beside the robot is reached
     look_around_duration: float = 4.0  # s of random driving when it did not (SLAM adds no scans of a standing robot)
-    last_look: bool = True            # before COMPLETE, frontiers hidden as seen-through get one visit each
+    last_look: bool = True            # before COMPLETE, frontiers hidden as seen-through get one visit each,
+                                      # then visited frontiers that are no window one probe each (below)
+    probe_reached_radius: float = 0.15  # m: a probe goal counts as reached this close (then a look-around)
     window_margin: float = 1.2        # m from the occupied cells' bounding box: a frontier there may be a window
     window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
     window_room_area: float = 3.0     # m^2: less unknown than this there, and it is a window (selection penalty)
@@ -60,9 +63,10 @@ class FrontierExplorerConfig:
     def validate(self):
         self.selection.validate()
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
-                  "progress_distance", "blacklist_radius", "random_duration", "goal_search", "stuck_timeout",
+                  "progress_distance", "blacklist_radius", "random_duration", "off_map_duration", "goal_search", "stuck_timeout",
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
                   "goal_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
+                  "probe_reached_radius",
                   "window_margin", "window_radius", "window_room_area"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
@@ -131,6 +135,9 @@ class FrontierExplorer:
         self._bump_escape = False       # the next update backs off (RANDOM for bump_escape_duration)
         self._escaping_bump = False     # the running random drive is such a back-off (or a look-around)
         self._look_around = False       # the next update drives off: a goal beside the robot showed nothing new
+        self.probed = Blacklist(config.blacklist_radius)  # centroids of visited frontiers already probed
+        self._probe_goal = None         # (x, y) of the running probe
+        self.probes = 0
 
     def _stuck(self, pose, now):
         """True once the robot has stayed within stuck_radius for stuck_timeout s (then the stay restarts)."""
@@ -153,6 +160,7 @@ class FrontierExplorer:
             if self.failures.count_near(self.goal) >= self.cfg.max_goal_failures:
                 self.given_up.add(self.goal)
         self.goal = None
+        self._probe_goal = None
 
     def goal_reached(self):
         # Yamauchi's rule: a reached frontier that is still a frontier (behind glass, out of range) is not
@@ -160,6 +168,13 @@ class FrontierExplorer:
         # The visit counts only once the map can hold what the lidar saw from the goal (seen_delay: two SLAM map
         # updates): move_base reports a goal chosen next to the robot reached within a second, before SLAM
         # published the view from there, and the frontier was dropped as if it stayed behind glass.
+        if self.goal is not None and self.goal == self._probe_goal:
+            # at the door: drive off from here (the random explorer goes straight ahead first, into the doorway)
+            self._probe_goal = None
+            self._look_around = True
+            self.goals_reached += 1
+            self.goal = None
+            return
         if self.goal is not None:
             # A goal chosen beside the robot proves nothing by being reached: it is judged by the map's growth.
             beside = self._goal_start_distance <= 2.0 * self.cfg.goal_reached_radius
@@ -228,6 +243,39 @@ class FrontierExplorer:
                                   self.cfg.window_radius, self.cfg.window_room_area)
         return found
 
+    def _probe(self, grid, pose, now, costmap_blocked):
+        """GOAL to the doorway of a visited frontier that is no window, or None when none is left.
+
+        A door into a room deeper than the lidar's range looks like glass even from the goal in front of it: the
+        beams through the door give no return, SLAM leaves them out, the frontier stays and is visited (houseexpo_4fe5:
+        "complete" at 56.9 % with the west door's 1.80 m frontier visited from a goal 0.4 m before the door). A probe
+        goes to the cell next to the frontier nearest its centroid (only move_base's costmap limits it, not the goal
+        clearances) and drives off from there through the random explorer, which first goes straight on: into the
+        room. Window frontiers (glass at the building's edge) are not probed: the robot would touch the glass."""
+        if self._probe_goal is None:
+            found, _ = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold, self.cfg.robot_radius,
+                                        self.cfg.min_frontier_size, self.cfg.snap_radius, costmap_blocked,
+                                        self.cfg.goal_search, None, 0.0, self.cfg.seen_views, None)
+            mark_window_frontiers(grid, found, self.cfg.occupied_threshold, self.cfg.window_margin,
+                                  self.cfg.window_radius, self.cfg.window_room_area)
+            left = [f for f in found if self.visited.contains(f.centroid) or self.visited.contains(f.goal)]
+            left = [f for f in left if not f.window and not self.probed.contains(f.centroid)
+                    and not self.given_up.contains(f.goal)]
+            if not left:
+                return None
+            f = min(left, key=lambda f: f.path_distance)
+            self.probed.add(f.centroid)
+            self._probe_goal = self.goal = f.goal
+            self.goal_centroid = f.centroid
+            self.goals_sent += 1
+            self.probes += 1
+            self._goal_start_distance = math.hypot(pose[0] - f.goal[0], pose[1] - f.goal[1])
+            self._best_distance, self._progress_time = None, now
+            self._check_progress(pose, now)
+            self._empty_updates = 0
+        return Decision(GOAL, goal=self._probe_goal, frontiers=self.frontiers,
+                        reason="probe of a visited frontier that is no window (a door into a deep room?)")
+
     def _closing_note(self, grid, pose):
         """What the closed map still has (for the log): clusters without any goal cell (move_base's costmap,
         the goal clearances) and frontiers that were visited."""
@@ -286,7 +334,10 @@ class FrontierExplorer:
                             frontiers=frontiers, duration=self.cfg.bump_escape_duration)
         if reach.start is None:
             self.goal = None
-            return Decision(RANDOM, reason="the robot stands on unknown or occupied cells")
+            # A metre gets it back onto the map; the random explorer's two contacts in lab_ipa and houseexpo_4fe5
+            # (fdfa01e) came 11-13 s into such drives when they lasted random_duration.
+            return Decision(RANDOM, reason="the robot stands on unknown or occupied cells",
+                            duration=self.cfg.off_map_duration)
         if self._stuck(pose, now):
             # The robot stood still through several goals (seen: 230 s in an imvs_office doorway, each new goal
             # failing after progress_timeout): the thesis' random driving gets it out before more goals are
@@ -298,7 +349,10 @@ class FrontierExplorer:
             self.escapes += 1
             return Decision(RANDOM, reason="the robot stayed within %.1f m for %.0f s" % (
                 self.cfg.stuck_radius, self.cfg.stuck_timeout), frontiers=frontiers)
-        if self.goal is not None and self._goal_start_distance > 2.0 * self.cfg.goal_reached_radius and \
+        if self.goal is not None and self.goal == self._probe_goal:
+            if math.hypot(pose[0] - self.goal[0], pose[1] - self.goal[1]) < self.cfg.probe_reached_radius:
+                self.goal_reached()
+        elif self.goal is not None and self._goal_start_distance > 2.0 * self.cfg.goal_reached_radius and \
                 math.hypot(pose[0] - self.goal[0], pose[1] - self.goal[1]) < self.cfg.goal_reached_radius:
             # move_base would still position the robot to 5 cm and turn it; from here the lidar sees the same.
             # Not for a goal that was this close when chosen: from a standing start SLAM's map is a 1 m disc
@@ -331,6 +385,12 @@ class FrontierExplorer:
             if chosen is not None or [f for f in hidden if pending.contains(f.goal)]:
                 frontiers = self.frontiers = hidden
                 why = "last look at a frontier the seen-through rule hid"
+            elif not self._look_around:
+                probe = self._probe(grid, pose, now, fallback)
+                if probe is not None:
+                    return probe
+        if chosen is not None:
+            self._probe_goal = None
         if chosen is None:
             self.goal = None
             left = [f for f in frontiers if not self.visited.contains(f.goal)]
