@@ -8,7 +8,8 @@ catkin_package()
 catkin_install_python(PROGRAMS nodes/person_data nodes/person_detection_node
   scripts/benchmark_gil.py scripts/benchmark_latency.py scripts/benchmark_mtcnn.py scripts/benchmark_recognition.py
   scripts/benchmark_speed.py scripts/lfw_embeddings.py scripts/benchmark_node_latency.py
-  scripts/benchmark_hard_faces.py scripts/benchmark_face_band.py
+  scripts/benchmark_hard_faces.py scripts/benchmark_face_band.py scripts/benchmark_node_rate.py
+  scripts/benchmark_frame_path.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

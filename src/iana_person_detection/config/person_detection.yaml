@@ -6,6 +6,10 @@ hog_upsample: 1                 # dlib pyramid upsampling: 1 finds faces down to
 haar_cascade: haarcascade_frontalface_default.xml   # file in /usr/share/opencv4/haarcascades (opencv-data)
 haar_min_neighbors: 5           # overlapping raw detections needed to accept a Haar face
 haar_min_size: 30               # px in the scaled image: smallest Haar face searched
+detection_threads: 2            # HOG's full detection runs on this many column strips in parallel threads (dlib releases
+                                # the GIL): the robot's 2 cores share a frame (1 = one thread)
+hog_strip_overlap: 192          # px at full resolution shared by neighbouring strips: a face box up to ~130 px wide (0.8 m
+                                # away, the nearest of interest) crossing the cut lies whole in one strip
 start_x: -1                     # px; ROI [start_x, end_x) x [start_y, end_y) in full resolution; -1 = whole image
 end_x: 700                      # px
 start_y: 0                      # px

@@ -5,7 +5,7 @@ Frames are laid out by the camera geometry (face_band's equidistant 110 x 54 deg
 high, head tilt per frame): LFW gallery photos as faces of people 0.8-4 m away at any azimuth in view,
 face centre 1.12-1.85 m above the floor (seated to tall standing), face 0.16 m wide (the LFW photo
 spans ~0.38 m), on a noisy wall. A face counts as found when a box centre lies within 35 % of its width
-of the face centre. Printed: CPU ms per frame (process time), fps, recall for faces >= 80 px (what
+of the face centre. Printed: CPU ms per frame (process time, all threads), fps by CPU and by wall time, recall for faces >= 80 px (what
 full-frame HOG 0.5/1 is built for) and for all faces >= 40 px (min_face_size), extra boxes.
 
   nice -n 10 python3 scripts/benchmark_face_band.py --frames 60
@@ -15,7 +15,8 @@ Variants (all HOG scale 0.5, upsample 1, the node default): the whole image; the
 face_max_distance (4 m, the session-4 default); the face band only down to the farthest face the full
 detection can find (face_band.detectable_distance, for each --min-px: the smallest face box in px at full
 resolution; 0 = the 4 m band). Recall is also printed by face size, so that the smallest face HOG 0.5/1
-finds can be read off (it chooses min_face_px).
+finds can be read off (it chooses min_face_px). --strips 2 adds each band variant searched on 2 column strips
+in parallel threads (the node's detection_threads), compared face by face with the whole image too.
 """
 
 import argparse
@@ -86,6 +87,10 @@ def main():
     parser.add_argument("--min-px", default="0",
                         help="comma-separated min_face_px values of band variants (0 = band to face_max_distance)")
     parser.add_argument("--no-whole", action="store_true", help="skip the whole-image variant")
+    parser.add_argument("--strips", type=int, default=0,
+                        help="also run every band variant on this many column strips in parallel threads "
+                             "(StripHogDetector, the node's detection_threads); 0 = not")
+    parser.add_argument("--overlap", type=int, default=192, help="px at full resolution shared by the strips")
     args = parser.parse_args()
     tilts = tuple(float(t) for t in args.tilts.split(","))
     distances = tuple(float(d) for d in args.distances.split(","))
@@ -97,22 +102,28 @@ def main():
         len(frames), n_faces, sum(p >= 80 for _, _, f in frames for _, _, p in f),
         sum(40 <= p < 80 for _, _, f in frames for _, _, p in f), sum(p < 40 for _, _, f in frames for _, _, p in f),
         sorted(set(tilts)), distances))
-    variants = [] if args.no_whole else [("HOG 0.5/1, whole image", None)]
+    variants = [] if args.no_whole else [("HOG 0.5/1, whole image", None, 1)]
     for value in args.min_px.split(","):
         px = float(value)
         band = FaceBand(FaceBandConfig(min_face_px=px))
         name = ("HOG 0.5/1, face band to %.1f m (faces >= %.0f px)" % (detectable_distance(band.config, W), px)
                 if px > 0 else "HOG 0.5/1, face band to %.1f m (session-4 default)" % band.config.max_distance)
-        variants.append((name, band))
+        variants.append((name, band, 1))
+        if args.strips > 1:
+            variants.append(("%s, %d strips (%d px overlap)" % (name, args.strips, args.overlap), band, args.strips))
         print("%s: rows %s" % (name, ", ".join("tilt %+.2f: %d" % (t, band.max_row(t, W, H))
                                                  for t in sorted(set(tilts)))))
-    print("| variant | detect ms CPU / wall per frame | fps (CPU) | recall faces >= 80 px | recall faces >= 40 px | extra boxes |")
-    print("|---|---|---|---|---|---|")
+    print("| variant | detect ms CPU / wall per frame | fps (CPU) | fps (wall) | recall faces >= 80 px | recall faces >= 40 px | extra boxes |")
+    print("|---|---|---|---|---|---|---|")
     config = DetectorConfig(scale_factor=0.5, hog_upsample=1)
-    detector = create_detector(config)
+    detectors = {1: create_detector(config)}
+    if args.strips > 1:
+        detectors[args.strips] = create_detector(DetectorConfig(scale_factor=0.5, hog_upsample=1, hog_threads=args.strips,
+                                                                hog_strip_overlap=args.overlap))
     tilt_lines, size_lines, diff_lines = [], [], []
     whole_hits = None
-    for name, band in variants:
+    for name, band, strips in variants:
+        detector = detectors[strips]
         hits = []
         cpu, wall = 0.0, 0.0
         per_tilt = {}
@@ -153,8 +164,8 @@ def main():
             diff_lines.append("%s: %d faces found in the whole image but not here (%s px), %d found only here" % (
                 name, len(lost), ", ".join("%.0f" % p for p in lost) or "-", gained))
         n = len(frames)
-        print("| %s | %.1f / %.1f | %.1f | %d / %d (%.1f %%) | %d / %d (%.1f %%) | %d |" % (
-            name, 1000 * cpu / n, 1000 * wall / n, n / cpu, found["80"][0], found["80"][1],
+        print("| %s | %.1f / %.1f | %.1f | %.1f | %d / %d (%.1f %%) | %d / %d (%.1f %%) | %d |" % (
+            name, 1000 * cpu / n, 1000 * wall / n, n / cpu, n / wall, found["80"][0], found["80"][1],
             100.0 * found["80"][0] / max(found["80"][1], 1), found["40"][0], found["40"][1],
             100.0 * found["40"][0] / max(found["40"][1], 1), extra))
         tilt_lines.append("%s: %s" % (name, ", ".join("tilt %+.2f %.1f ms (%.1f fps, %d frames)" % (

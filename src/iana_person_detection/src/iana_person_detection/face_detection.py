@@ -7,10 +7,13 @@ full-resolution image (thesis §3.9.2.2), so only the boxes cross that boundary.
 
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
+
+from .image_conversion import gray_region
 
 HAAR_CASCADE_DIRS = ("/usr/share/opencv4/haarcascades", "/usr/share/opencv/haarcascades")
 
@@ -54,6 +57,8 @@ class DetectorConfig:
     haar_scale_step: float = 1.1
     haar_min_neighbors: int = 5
     haar_min_size: int = 30        # px in the detection image
+    hog_threads: int = 1           # HOG on this many column strips in parallel threads (dlib releases the GIL)
+    hog_strip_overlap: int = 192   # px at full resolution shared by neighbouring strips (see StripHogDetector)
 
 
 def _sigmoid(value: float) -> float:
@@ -74,6 +79,57 @@ class HogFaceDetector:
         rects, scores, _ = self._detector.run(gray, self._upsample if upsample is None else int(upsample),
                                               self._adjust)
         return [(r.left(), r.top(), r.width(), r.height(), _sigmoid(s)) for r, s in zip(rects, scores)]
+
+
+class StripHogDetector:
+    """dlib's HOG on vertical strips of the image, one thread per strip, so that one frame uses several cores.
+
+    dlib's run() releases the GIL (benchmark_gil.py), and a frame's cost is proportional to its pixels, so
+    two strips take about half the wall time of the whole image. Neighbouring strips share overlap px:
+    a face whose box (plus the HOG window's border cells) is narrower than overlap / 2 on either side of
+    the cut lies whole in one strip (the nearest face of interest, 0.8 m away, is 133 px at full
+    resolution). Faces found in both strips are kept once. Images narrower than 4 overlaps (the tracked
+    windows) are searched in one piece.
+    """
+
+    def __init__(self, upsample: int = 0, adjust_threshold: float = 0.0, threads: int = 2, overlap: int = 96):
+        self._strips = [HogFaceDetector(upsample, adjust_threshold) for _ in range(max(1, int(threads)))]
+        self._overlap = max(0, int(overlap))   # px in the detection image
+        self._pool = ThreadPoolExecutor(len(self._strips) - 1) if len(self._strips) > 1 else None
+
+    def detect(self, gray: np.ndarray, upsample: Optional[int] = None) -> List[Tuple[int, int, int, int, float]]:
+        """Returns (x, y, w, h, score) boxes in the whole grey image."""
+        width = gray.shape[1]
+        count = len(self._strips)
+        if count == 1 or width < 4 * max(self._overlap, 1):
+            return self._strips[0].detect(gray, upsample)
+        # Cuts on multiples of 4 px: with upsampling 1 the HOG's 8 px cells of the strips then fall on the
+        # same pixels as in the whole image.
+        cuts = [int(round(width * k / count / 4.0)) * 4 for k in range(count + 1)]
+        half = -(-self._overlap // 8) * 4
+        spans = [(max(0, cuts[k] - half), min(width, cuts[k + 1] + half)) for k in range(count)]
+        futures = [self._pool.submit(self._strips[k].detect, np.ascontiguousarray(gray[:, a:b]), upsample)
+                   for k, (a, b) in enumerate(spans) if k > 0]
+        found = [[(x + spans[0][0], y, w, h, s) for x, y, w, h, s in
+                  self._strips[0].detect(np.ascontiguousarray(gray[:, spans[0][0]:spans[0][1]]), upsample)]]
+        for (a, _), future in zip(spans[1:], futures):
+            found.append([(x + a, y, w, h, s) for x, y, w, h, s in future.result()])
+        boxes: List[Tuple[int, int, int, int, float]] = []
+        for box in (b for strip in found for b in strip):
+            same = [k for k, other in enumerate(boxes) if _iou_xywh(box, other) > 0.5]
+            if not same:
+                boxes.append(box)
+            elif box[4] > boxes[same[0]][4]:
+                boxes[same[0]] = box
+        return boxes
+
+
+def _iou_xywh(a, b) -> float:
+    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    inter = max(0, w) * max(0, h)
+    union = a[2] * a[3] + b[2] * b[3] - inter
+    return inter / union if union > 0 else 0.0
 
 
 class HaarFaceDetector:
@@ -110,6 +166,9 @@ def _find_cascade(name: str) -> str:
 def create_detector(config: DetectorConfig):
     """Builds the detector named in config; raises ModelError or ValueError."""
     if config.detector == "hog":
+        if config.hog_threads > 1:
+            return StripHogDetector(config.hog_upsample, config.hog_adjust_threshold, config.hog_threads,
+                                    int(round(config.hog_strip_overlap * config.scale_factor)))
         return HogFaceDetector(config.hog_upsample, config.hog_adjust_threshold)
     if config.detector == "haar":
         return HaarFaceDetector(config.haar_cascade, config.haar_scale_step,
@@ -128,20 +187,13 @@ def region_of_interest(config: DetectorConfig, width: int, height: int) -> Tuple
     return x0, y0, x1, y1
 
 
-def to_gray(image: np.ndarray) -> np.ndarray:
-    """8-bit grey from an RGB (h, w, 3) or grey (h, w) image."""
-    if image.ndim == 2:
-        return image
-    import cv2
-    return cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
-
-
 def detect_faces(detector, image: np.ndarray, config: DetectorConfig) -> List[FaceBox]:
     """Detects faces in the ROI of image scaled by config.scale_factor.
 
     Args:
         detector: HogFaceDetector or HaarFaceDetector.
-        image: full-resolution RGB (h, w, 3) or grey (h, w) uint8 image.
+        image: full-resolution RGB (h, w, 3) or grey (h, w) uint8 image, or an image_conversion.CameraImage
+            (only the ROI is converted to grey).
     Returns:
         Boxes in full-resolution pixel coordinates, clipped to the image.
     """
@@ -152,7 +204,7 @@ def detect_faces(detector, image: np.ndarray, config: DetectorConfig) -> List[Fa
     x0, y0, x1, y1 = region_of_interest(config, width, height)
     if x1 - x0 < 2 or y1 - y0 < 2:
         return []
-    gray = to_gray(image[y0:y1, x0:x1])
+    gray = gray_region(image, x0, y0, x1, y1)
     scale = config.scale_factor
     if scale < 1.0:
         small_size = (max(1, int(round((x1 - x0) * scale))), max(1, int(round((y1 - y0) * scale))))
@@ -201,7 +253,7 @@ def detect_faces_near(detector, image: np.ndarray, previous: Sequence[Tuple[int,
             continue
         # Small faces are enlarged (cheaper than dlib's 2x pyramid upsampling of the whole window).
         scale = float(face_px) / size
-        gray = to_gray(image[y0:y1, x0:x1])
+        gray = gray_region(image, x0, y0, x1, y1)
         if abs(scale - 1.0) > 0.05:
             gray = cv2.resize(gray, (max(1, int(round((x1 - x0) * scale))), max(1, int(round((y1 - y0) * scale)))),
                               interpolation=cv2.INTER_AREA if scale < 1.0 else cv2.INTER_LINEAR)

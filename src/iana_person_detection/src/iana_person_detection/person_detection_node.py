@@ -22,7 +22,7 @@ from .face_band import FaceBand, FaceBandConfig, TiltHistory, detectable_distanc
 from .face_detection import DetectorConfig, ModelError, create_detector
 from .face_embedding import FaceEmbedder
 from .face_matching import Gallery, KnownPerson
-from .image_conversion import ImageError, image_to_rgb, rgb_to_fields
+from .image_conversion import CameraImage, ImageError, rgb_to_fields
 from .person_data_node import person_to_msg
 from .person_tracker import TrackerConfig, leave_clock
 from .pipeline import PersonDetectionPipeline, PipelineConfig
@@ -40,7 +40,9 @@ def read_config() -> PipelineConfig:
         hog_upsample=int(p("hog_upsample", d.hog_upsample)),
         haar_cascade=str(p("haar_cascade", d.haar_cascade)),
         haar_min_neighbors=int(p("haar_min_neighbors", d.haar_min_neighbors)),
-        haar_min_size=int(p("haar_min_size", d.haar_min_size)))
+        haar_min_size=int(p("haar_min_size", d.haar_min_size)),
+        hog_threads=int(p("detection_threads", d.hog_threads)),
+        hog_strip_overlap=int(p("hog_strip_overlap", d.hog_strip_overlap)))
     tracker = TrackerConfig(
         match_threshold=float(p("match_threshold", t.match_threshold)),
         min_track_frames=int(p("min_track_frames", t.min_track_frames)),
@@ -141,8 +143,9 @@ class PersonDetectionNode:
             return
         self.pipeline = PersonDetectionPipeline(self.config, self.gallery, detector, embedder,
                                                 gallery_ready=self.gallery_loaded)
-        rospy.loginfo("person detection ready (detector %s, scale %.2f)",
-                      self.config.detector.detector, self.config.detector.scale_factor)
+        rospy.loginfo("person detection ready (detector %s, scale %.2f, %d detection thread(s))",
+                      self.config.detector.detector, self.config.detector.scale_factor,
+                      self.config.detector.hog_threads if self.config.detector.detector == "hog" else 1)
 
     def handle_joint_states(self, msg: JointState):
         if len(msg.name) != len(msg.position):
@@ -175,8 +178,10 @@ class PersonDetectionNode:
             rospy.logerr_throttle(10.0, "person detection has no models; image ignored (see the first error)")
             return
         try:
-            rgb = image_to_rgb(msg.encoding, msg.height, msg.width, msg.step, bytes(msg.data))
-        except ImageError as error:
+            # Read in place: only the band's grey pixels (and the RGB image in embedding frames) are converted.
+            data = msg.data if isinstance(msg.data, (bytes, bytearray)) else bytes(msg.data)
+            rgb = CameraImage(msg.encoding, msg.height, msg.width, msg.step, data)
+        except (ImageError, ValueError) as error:
             rospy.logerr_throttle(5.0, "wide camera image rejected: %s" % error)
             return
         now = rospy.Time.now().to_sec()

@@ -23,7 +23,7 @@ from .face_detection import (DetectorConfig, FaceBox, create_detector, detect_fa
                              region_of_interest)
 from .face_embedding import FaceEmbedder
 from .face_matching import Gallery
-from .image_conversion import crop_with_margin
+from .image_conversion import as_rgb, crop_with_margin
 from .person_tracker import PersonEntered, PersonLeft, PersonTracker, TrackerConfig
 
 
@@ -72,7 +72,9 @@ class PersonDetectionPipeline:
 
     def process(self, rgb: np.ndarray, stamp: float, now: Optional[float] = None,
                 max_face_row: Optional[int] = None) -> FrameResult:
-        """Runs one (h, w, 3) RGB frame taken at stamp; now defaults to stamp (no age check).
+        """Runs one frame taken at stamp; now defaults to stamp (no age check).
+
+        rgb: an (h, w, 3) RGB array or an image_conversion.CameraImage (converted only where needed).
 
         max_face_row (face_band.FaceBand): the full detection searches only rows above it (faces of
         interest cannot appear lower at the head's current tilt); None = the configured ROI.
@@ -100,6 +102,8 @@ class PersonDetectionPipeline:
         claims = self.tracker.claim_without_embedding(stamp, boxes)
         fresh = [k for k, claim in enumerate(claims) if claim is None]
         fresh, deferred = self._select_for_embedding(fresh, boxes)
+        if fresh:
+            rgb = as_rgb(rgb)   # a CameraImage is converted to RGB only in frames that embed
         embeddings = [self.embedder.embed(rgb, boxes[k]) for k in fresh]
         embedded, cpu_embedded = time.perf_counter(), time.thread_time()
         fresh_ids, entered = self.tracker.observe(stamp, embeddings, [boxes[k] for k in fresh])
@@ -114,7 +118,7 @@ class PersonDetectionPipeline:
         result.embedded = len(fresh)
         for event in entered:
             result.previews[event.track_id] = crop_with_margin(
-                rgb, boxes[fresh[event.detection_index]], self.config.preview_margin)
+                as_rgb(rgb), boxes[fresh[event.detection_index]], self.config.preview_margin)
         result.timings = {"detect": detected - start, "embed": embedded - detected,
                           "track": tracked - embedded, "total": tracked - start}
         result.cpu_timings = {"detect": cpu_detected - cpu_start, "embed": cpu_embedded - cpu_detected,
