@@ -1,5 +1,7 @@
 #include "iana_move_base/planning/global_planner.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -11,10 +13,70 @@ namespace iana_move_base {
 
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
-constexpr int kMaxLandmarks = 8;
 constexpr double kLandmarkSlack = 0.05;
 const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr float kUnreachable = 1e30f;  // finite, so that bounds never become inf - inf
+constexpr double kNoBound = -1e30;     // d(L, goal) of a landmark that does not reach the goal
+
+bool SameGeometry(const GridGeometry& a, const GridGeometry& b) {
+  return a.width == b.width && a.height == b.height && a.resolution == b.resolution && a.origin_x == b.origin_x &&
+         a.origin_y == b.origin_y;
+}
+
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Exact distances from `source` over the floor grid (step cost length * penalty[floor key of the cell
+// entered]); false if cancelled. Writes d(source, i) rounded down to float at out[i * stride].
+bool FloorDistances(const GridGeometry& g, const uint8_t* floor, const double* penalty, int connectivity, int source,
+                    RadixHeap* open, std::vector<double>* dist, std::vector<uint8_t>* done, float* out, int stride,
+                    const std::atomic<bool>* cancel) {
+  const double inf = std::numeric_limits<double>::infinity();
+  dist->assign(g.Size(), inf);
+  done->assign(g.Size(), 0);
+  double* d = dist->data();
+  uint8_t* dn = done->data();
+  const int w = g.width, neighbours = connectivity == 4 ? 4 : 8;
+  const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
+  open->Reset(0.0);
+  d[source] = 0.0;
+  open->Push(0.0, source);
+  int idx;
+  size_t pops = 0;
+  while (open->Pop(&idx)) {
+    if (cancel && (++pops & 4095) == 0 && cancel->load(std::memory_order_relaxed)) return false;
+    if (dn[idx]) continue;
+    dn[idx] = 1;
+    const int y = idx / w, x = idx - y * w;
+    const bool border = x == 0 || y == 0 || x == w - 1 || y == g.height - 1;
+    for (int k = 0; k < neighbours; ++k) {
+      if (border && !g.Contains(x + kDx[k], y + kDy[k])) continue;
+      const int n = idx + offset[k];
+      const double p = penalty[floor[n]];
+      if (p < 0.0 || dn[n]) continue;
+      if (k >= 4 && (penalty[floor[idx + kDx[k]]] < 0.0 || penalty[floor[idx + kDy[k] * w]] < 0.0)) continue;
+      const double cand = d[idx] + (k >= 4 ? kSqrt2 : 1.0) * p;
+      if (cand < d[n]) {
+        d[n] = cand;
+        open->Push(cand, n);
+      }
+    }
+  }
+  for (size_t i = 0; i < dist->size(); ++i) {
+    // Rounded down, so that the stored distance never exceeds the exact one.
+    float f = kUnreachable;
+    if (std::isfinite(d[i])) {
+      f = static_cast<float>(d[i]);
+      if (static_cast<double>(f) > d[i]) f = std::nextafter(f, 0.0f);
+    }
+    out[i * stride] = f;
+  }
+  return true;
+}
 }  // namespace
 
 void RadixHeap::Reset(double first_key) {
@@ -117,30 +179,34 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   const int start_idx = g.Index(sx, sy), goal_idx = g.Index(gx, gy);
   const double h_scale = config_.use_astar ? config_.neutral_cost : 0.0;
   // Landmarks that reach the goal give the ALT bound d(L, goal) - d(L, n); the others say nothing.
-  const bool same_grid = landmark_geometry_.width == g.width && landmark_geometry_.height == g.height &&
-                         landmark_geometry_.resolution == g.resolution && landmark_geometry_.origin_x == g.origin_x &&
-                         landmark_geometry_.origin_y == g.origin_y;
-  const float* lm[kMaxLandmarks];
-  float lm_goal[kMaxLandmarks];
-  int nlm = 0;
-  if (config_.use_astar && same_grid) {
-    for (const std::vector<float>& d : landmarks_) {
-      if (nlm < kMaxLandmarks && std::isfinite(d[goal_idx])) {
-        lm[nlm] = d.data();
-        lm_goal[nlm++] = d[goal_idx];
-      }
+  const std::shared_ptr<const Landmarks> lms = config_.use_astar ? LandmarksFor(grid, start_idx) : nullptr;
+  const float* lm = nullptr;
+  double lm_goal[kLandmarkStride];
+  for (int l = 0; l < kLandmarkStride; ++l) lm_goal[l] = kNoBound;
+  if (lms) {
+    lm = lms->dist.data();
+    for (int l = 0; l < lms->count; ++l) {
+      const float d = lm[static_cast<size_t>(goal_idx) * kLandmarkStride + l];
+      // The slack covers float rounding of the stored distances, so the bound stays below the truth.
+      if (d < kUnreachable) lm_goal[l] = d - kLandmarkSlack * (1.0 + 1e-6 * d), ++result.landmarks;
     }
+    if (result.landmarks == 0) lm = nullptr;
   }
+  const uint8_t* cost = grid.cost.data();
   auto heuristic = [&](int x, int y) {
     const double dx = std::abs(x - gx), dy = std::abs(y - gy);
-    if (config_.connectivity == 4) return h_scale * (dx + dy);
-    double h = h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
+    if (config_.connectivity == 4 && !lm) return h_scale * (dx + dy);
+    double h = config_.connectivity == 4 ? h_scale * (dx + dy)
+                                         : h_scale * ((dx + dy) + (kSqrt2 - 2.0) * std::min(dx, dy));
     const int i = y * g.width + x;
-    for (int l = 0; l < nlm; ++l) {
-      // A cell the landmark cannot reach (inscribed blob around the start) gets -inf: no bound from it.
-      // The slack covers float rounding of the stored distances, so the bound stays below the truth.
-      const double b = static_cast<double>(lm_goal[l]) - static_cast<double>(lm[l][i]);
-      h = std::max(h, b - kLandmarkSlack * (1.0 + 1e-6 * lm_goal[l]));
+    // The start and the inscribed cells around it may be left through cells no plan may enter (escaping),
+    // which the floor's graph does not have: they keep the octile bound, which stays consistent with any
+    // larger bound on the cells they lead to.
+    if (lm && i != start_idx && (cost[i] < kInscribed || cost[i] == kUnknown)) {
+      // One cache line holds all landmarks' distances to the cell. Unreachable cells and unused landmarks
+      // give hugely negative, finite bounds.
+      const float* d = lm + static_cast<size_t>(i) * kLandmarkStride;
+      for (int l = 0; l < kLandmarkStride; ++l) h = std::max(h, lm_goal[l] - static_cast<double>(d[l]));
     }
     return h;
   };
@@ -154,7 +220,6 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   const int neighbours = config_.connectivity == 4 ? 4 : 8;
   const int w = g.width;
   const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
-  const uint8_t* cost = grid.cost.data();
   bool found = false;
   int idx;
   while (open_.Pop(&idx)) {
@@ -166,7 +231,9 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
       break;
     }
     const int y = idx / w, x = idx - y * w;
-    const double* pen = (idx == start_idx || cost[idx] >= kInscribed) ? escape_penalty : penalty;
+    // Only the start and the inscribed/lethal blob around it escape; an unknown cell planned through does
+    // not let a path into the inscribed zone.
+    const double* pen = (idx == start_idx || cost[idx] == kInscribed || cost[idx] == kLethal) ? escape_penalty : penalty;
     const bool border = x == 0 || y == 0 || x == w - 1 || y == g.height - 1;
     const double g_cur = gv[idx];
     for (int k = 0; k < neighbours; ++k) {
@@ -222,86 +289,173 @@ PlanResult GlobalPlanner::Plan(const CostGrid& grid, Point2 start, Point2 goal) 
   return result;
 }
 
-void GlobalPlanner::DistancesFrom(const CostGrid& grid, int source, std::vector<float>* dist) {
-  const GridGeometry& g = grid.geometry;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> d(g.Size(), inf);
-  double penalty[256];
-  for (int c = 0; c < 256; ++c) penalty[c] = CellPenalty(static_cast<uint8_t>(c), false);
-  const int w = g.width, neighbours = config_.connectivity == 4 ? 4 : 8;
-  const int offset[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
-  const uint8_t* cost = grid.cost.data();
-  open_.Reset(0.0);
-  d[source] = 0.0;
-  open_.Push(0.0, source);
-  std::vector<uint8_t> done(g.Size(), 0);
-  int idx;
-  while (open_.Pop(&idx)) {
-    if (done[idx]) continue;
-    done[idx] = 1;
-    const int y = idx / w, x = idx - y * w;
-    const bool border = x == 0 || y == 0 || x == w - 1 || y == g.height - 1;
-    for (int k = 0; k < neighbours; ++k) {
-      if (border && !g.Contains(x + kDx[k], y + kDy[k])) continue;
-      const int n = idx + offset[k];
-      const double p = penalty[cost[n]];
-      if (p < 0.0 || done[n]) continue;
-      if (k >= 4 && (penalty[cost[idx + kDx[k]]] < 0.0 || penalty[cost[idx + kDy[k] * w]] < 0.0)) continue;
-      const double cand = d[idx] + (k >= 4 ? kSqrt2 : 1.0) * p;
-      if (cand < d[n]) {
-        d[n] = cand;
-        open_.Push(cand, n);
-      }
-    }
-  }
-  dist->resize(d.size());
-  for (size_t i = 0; i < d.size(); ++i) {
-    // Rounded down, so that the stored distance never exceeds the exact one.
-    float f = static_cast<float>(d[i]);
-    if (static_cast<double>(f) > d[i]) f = std::nextafter(f, 0.0f);
-    (*dist)[i] = f;
+GlobalPlanner::~GlobalPlanner() {
+  cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+void GlobalPlanner::FloorKeys(const CostGrid& grid, bool allow_unknown, uint8_t* out) {
+  // Unknown (255) wraps to 0; lethal (254) becomes 255. Branch-free, so the compiler vectorises it.
+  const uint8_t unknown_key = allow_unknown ? 0 : 255;
+  const uint8_t* c = grid.cost.data();
+  const size_t n = grid.cost.size();
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t k = static_cast<uint8_t>(c[i] + 1);
+    out[i] = k == 0 ? unknown_key : k;
   }
 }
 
-void GlobalPlanner::SetLandmarks(const CostGrid& lower_bound, int count) {
-  landmarks_.clear();
-  landmark_geometry_ = GridGeometry();
-  count = std::max(0, std::min(count, kMaxLandmarks));
-  const GridGeometry& g = lower_bound.geometry;
-  if (count == 0 || g.Size() == 0) return;
-  // Farthest-first: start from the free cell nearest the grid's centre, take the reachable cell farthest from
-  // it as the first landmark, then each time the cell farthest from all landmarks chosen so far.
-  int seed = -1;
+std::shared_ptr<GlobalPlanner::Landmarks> GlobalPlanner::ComputeLandmarks(const GlobalPlannerConfig& config,
+                                                                          const GridGeometry& g,
+                                                                          std::vector<uint8_t> floor, int count,
+                                                                          int seed_hint,
+                                                                          const std::atomic<bool>* cancel) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = ThreadCpuMs();
+  auto set = std::make_shared<Landmarks>();
+  set->geometry = g;
+  set->floor = std::move(floor);
+  count = std::max(0, std::min(count, kLandmarkStride));
+  const size_t n = g.Size();
+  if (count == 0 || n == 0 || set->floor.size() != n) return nullptr;
+  // Floor key k: 0 unknown-as-free, 1..253 cost k - 1, 254 inscribed and 255 lethal are not entered (as in
+  // Plan); the cheapest a later grid's cell can be.
+  double penalty[256];
+  for (int k = 0; k < 256; ++k) {
+    penalty[k] = k >= 254 ? -1.0 : config.neutral_cost + config.cost_factor * (k == 0 ? 0 : k - 1);
+  }
+  const uint8_t* floor_keys = set->floor.data();
+  // Farthest-first: start from the seed (the robot's cell: landmarks in its part of the map; else the
+  // passable cell nearest the grid's centre), take the reachable cell farthest from it as the first
+  // landmark, then each time the cell farthest from all landmarks chosen so far.
+  int seed = seed_hint >= 0 && static_cast<size_t>(seed_hint) < n && floor_keys[seed_hint] < 254 ? seed_hint : -1;
   double seed_d = std::numeric_limits<double>::infinity();
-  for (int y = 0; y < g.height; y += 4) {
+  for (int y = 0; seed_hint < 0 && y < g.height; y += 4) {
     for (int x = 0; x < g.width; x += 4) {
       const double d = std::hypot(x - 0.5 * g.width, y - 0.5 * g.height);
-      if (CellPenalty(lower_bound.At(x, y), false) >= 0.0 && d < seed_d) {
+      if (floor_keys[g.Index(x, y)] < 254 && d < seed_d) {
         seed_d = d;
         seed = g.Index(x, y);
       }
     }
   }
-  if (seed < 0) return;
-  std::vector<float> dist;
-  DistancesFrom(lower_bound, seed, &dist);
-  std::vector<float> nearest(dist);  // distance to the closest landmark (or the seed at first)
+  if (seed < 0) return nullptr;
+  RadixHeap open;
+  std::vector<double> dist;
+  std::vector<uint8_t> done;
+  std::vector<float> nearest(n);  // distance to the closest landmark (or the seed at first)
+  if (!FloorDistances(g, floor_keys, penalty, config.connectivity, seed, &open, &dist, &done, nearest.data(), 1,
+                      cancel)) {
+    return nullptr;
+  }
+  set->dist.assign(n * kLandmarkStride, kUnreachable);
   for (int l = 0; l < count; ++l) {
     int far = -1;
     float far_d = l == 0 ? -1.0f : 0.0f;  // the seed itself if nothing else is reachable from it
-    for (size_t i = 0; i < nearest.size(); ++i) {
-      if (std::isfinite(nearest[i]) && nearest[i] > far_d) {
+    for (size_t i = 0; i < n; ++i) {
+      if (nearest[i] < kUnreachable && nearest[i] > far_d) {
         far_d = nearest[i];
         far = static_cast<int>(i);
       }
     }
     if (far < 0) break;
-    landmarks_.emplace_back();
-    DistancesFrom(lower_bound, far, &landmarks_.back());
-    const std::vector<float>& d = landmarks_.back();
-    for (size_t i = 0; i < nearest.size(); ++i) nearest[i] = l == 0 ? d[i] : std::min(nearest[i], d[i]);
+    float* out = set->dist.data() + l;
+    if (!FloorDistances(g, floor_keys, penalty, config.connectivity, far, &open, &dist, &done, out, kLandmarkStride,
+                        cancel)) {
+      return nullptr;
+    }
+    for (size_t i = 0; i < n; ++i) nearest[i] = l == 0 ? out[i * kLandmarkStride] : std::min(nearest[i], out[i * kLandmarkStride]);
+    set->count = l + 1;
   }
-  landmark_geometry_ = g;
+  set->cpu_ms = ThreadCpuMs() - cpu0;
+  set->wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
+  return set->count > 0 ? set : nullptr;
+}
+
+void GlobalPlanner::AdoptReady(bool wait) {
+  if (!worker_running_ || (!wait && !worker_finished_.load())) return;
+  worker_.join();
+  worker_running_ = false;
+  std::shared_ptr<const Landmarks> set;
+  {
+    std::lock_guard<std::mutex> lock(ready_mutex_);
+    set.swap(ready_);
+  }
+  if (set) {
+    landmarks_ = set;
+    landmark_cpu_ms_ = set->cpu_ms;
+    landmark_wall_ms_ = set->wall_ms;
+    // Duty cycle: the next run may start only after 4x this one's duration (at most 20 % of a core).
+    next_start_ = std::chrono::steady_clock::now() +
+                  std::chrono::microseconds(static_cast<int64_t>(4000.0 * set->wall_ms));
+  }
+}
+
+std::shared_ptr<const GlobalPlanner::Landmarks> GlobalPlanner::LandmarksFor(const CostGrid& grid, int start) {
+  AdoptReady(false);
+  const GridGeometry& g = grid.geometry;
+  const size_t n = g.Size();
+  if (landmarks_ && SameGeometry(landmarks_->geometry, g) && landmarks_->floor.size() == n) {
+    // Valid while no cell is cheaper than in the floor the distances were computed on.
+    const uint8_t unknown_key = config_.allow_unknown ? 0 : 255;
+    const uint8_t* c = grid.cost.data();
+    const uint8_t* f = landmarks_->floor.data();
+    uint8_t below = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const uint8_t k = static_cast<uint8_t>(c[i] + 1);
+      below |= static_cast<uint8_t>((k == 0 ? unknown_key : k) < f[i]);
+    }
+    if (!below) return landmarks_;
+  }
+  if (config_.landmarks <= 0 || n == 0) return nullptr;
+  // No valid set: fold this grid into the floor envelope and compute a new set in the background.
+  if (!SameGeometry(envelope_geometry_, g) || envelope_.size() != n) {
+    envelope_.resize(n);
+    FloorKeys(grid, config_.allow_unknown, envelope_.data());
+    envelope_geometry_ = g;
+    plans_on_envelope_ = 0;
+  } else {
+    std::vector<uint8_t> keys(n);
+    FloorKeys(grid, config_.allow_unknown, keys.data());
+    for (size_t i = 0; i < n; ++i) envelope_[i] = std::min(envelope_[i], keys[i]);
+  }
+  ++plans_on_envelope_;
+  if (plans_on_envelope_ >= 2 && !worker_running_ && std::chrono::steady_clock::now() >= next_start_) {
+    worker_finished_ = false;
+    worker_running_ = true;
+    const GlobalPlannerConfig config = config_;
+    const int count = config_.landmarks;
+    std::vector<uint8_t> floor = envelope_;
+    worker_ = std::thread([this, config, g, count, floor, start]() mutable {
+      std::shared_ptr<const Landmarks> set = ComputeLandmarks(config, g, std::move(floor), count, start, &cancel_);
+      {
+        std::lock_guard<std::mutex> lock(ready_mutex_);
+        ready_ = set;
+      }
+      worker_finished_ = true;
+    });
+  }
+  return nullptr;
+}
+
+void GlobalPlanner::WaitForLandmarks() { AdoptReady(true); }
+
+void GlobalPlanner::SetLandmarks(const CostGrid& lower_bound, int count) {
+  landmarks_.reset();
+  if (count <= 0) return;
+  std::vector<uint8_t> floor(lower_bound.cost.size());
+  FloorKeys(lower_bound, config_.allow_unknown, floor.data());
+  std::shared_ptr<const Landmarks> set = ComputeLandmarks(config_, lower_bound.geometry, std::move(floor), count, -1, nullptr);
+  landmarks_ = set;
+  if (set) {
+    landmark_cpu_ms_ = set->cpu_ms;
+    landmark_wall_ms_ = set->wall_ms;
+  }
+}
+
+size_t GlobalPlanner::landmark_count() {
+  AdoptReady(false);
+  return landmarks_ ? static_cast<size_t>(landmarks_->count) : 0u;
 }
 
 double GlobalPlanner::LineCost(const CostGrid& grid, int a, int b, bool* ok) const {
@@ -310,7 +464,7 @@ double GlobalPlanner::LineCost(const CostGrid& grid, int a, int b, bool* ok) con
   const double bx = b % g.width + 0.5, by = b / g.width + 0.5;
   const double len = std::hypot(bx - ax, by - ay);
   const int samples = std::max(1, static_cast<int>(std::ceil(len * 2.0)));  // two per cell crossed
-  const bool escaping = grid.cost[a] >= kInscribed;
+  const bool escaping = grid.cost[a] == kInscribed || grid.cost[a] == kLethal;
   double cost = 0.0;
   *ok = true;
   for (int s = 1; s <= samples; ++s) {

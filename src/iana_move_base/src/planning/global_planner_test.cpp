@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "iana_move_base/costmap/inflation.h"
 
@@ -203,6 +204,152 @@ TEST(GlobalPlanner, LandmarkHeuristicStaysOptimalAgainstBellmanFord) {
     }
   }
   EXPECT_GT(compared, 150);
+}
+
+// Bellman-Ford on the planner's graph including escapes: from the start or an inscribed cell a step may
+// also enter inscribed cells (never lethal ones), as a robot pushed against a wall must get out.
+double BruteForceEscapeCost(const CostGrid& grid, const GlobalPlannerConfig& c, int start, int goal) {
+  const int w = grid.geometry.width, h = grid.geometry.height;
+  std::vector<double> d(grid.cost.size(), std::numeric_limits<double>::infinity());
+  d[start] = 0.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const int from = y * w + x;
+        if (std::isinf(d[from])) continue;
+        const bool escaping = from == start || grid.cost[from] >= kInscribed;
+        auto open = [&](int ox, int oy) {
+          if (ox < 0 || oy < 0 || ox >= w || oy >= h) return false;
+          const uint8_t v = grid.At(ox, oy);
+          return v < kInscribed || (escaping && v == kInscribed);
+        };
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            if ((dx == 0 && dy == 0) || !open(x + dx, y + dy)) continue;
+            const bool diagonal = dx != 0 && dy != 0;
+            if (diagonal && (!open(x + dx, y) || !open(x, y + dy))) continue;
+            const int to = (y + dy) * w + x + dx;
+            const double step = (diagonal ? kSqrt2 : 1.0) * (c.neutral_cost + c.cost_factor * grid.cost[to]);
+            if (d[from] + step < d[to] - 1e-12) {
+              d[to] = d[from] + step;
+              changed = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return d[goal];
+}
+
+// Plans until the background landmarks are in use (each plan may start a computation; waiting adopts it).
+PlanResult PlanWithLandmarks(GlobalPlanner* planner, const CostGrid& grid, Point2 s, Point2 g) {
+  PlanResult r;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    r = planner->Plan(grid, s, g);
+    if (r.landmarks > 0) break;
+    planner->WaitForLandmarks();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // past the duty-cycle pause
+  }
+  return r;
+}
+
+TEST(GlobalPlanner, BackgroundLandmarksStayOptimalWhenTheGridChanges) {
+  // The node's use: the same planner on a costmap that changes. Landmarks computed on one grid are used on
+  // grids that only add cost, dropped (octile until recomputed) when a cell gets cheaper; every plan is
+  // checked against Bellman-Ford (with escapes from the inscribed zone).
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> cost(0, 252), cell(0, 24 * 18 - 1);
+  std::bernoulli_distribution wall(0.2), change(0.08), inscribed(0.05);
+  int with_landmarks = 0, dropped = 0, compared = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    GlobalPlannerConfig c;
+    c.smooth = false;
+    c.connectivity = trial % 3 == 0 ? 4 : 8;
+    c.allow_unknown = trial % 2 == 1;
+    GlobalPlanner planner(c);
+    CostGrid grid = Grid(24, 18);
+    for (auto& v : grid.cost) {
+      v = wall(rng) ? kLethal : (inscribed(rng) ? kInscribed : static_cast<uint8_t>(trial % 4 < 2 ? cost(rng) : 0));
+      if (change(rng)) v = kUnknown;
+    }
+    for (int step = 0; step < 6; ++step) {
+      const int s = cell(rng), g = cell(rng);
+      if (grid.cost[s] == kLethal || grid.cost[g] >= kInscribed) continue;
+      const int w = grid.geometry.width;
+      const Point2 ps = Centre(grid, s % w, s / w), pg = Centre(grid, g % w, g / w);
+      const PlanResult r = step == 0 ? PlanWithLandmarks(&planner, grid, ps, pg) : planner.Plan(grid, ps, pg);
+      with_landmarks += r.landmarks > 0;
+      if (c.allow_unknown) {
+        // Bellman-Ford sees unknown cells at their planning cost.
+        CostGrid known = grid;
+        for (auto& v : known.cost) if (v == kUnknown) v = static_cast<uint8_t>(c.unknown_cost);
+        const double truth = c.connectivity == 8 ? BruteForceEscapeCost(known, c, s, g) : BruteForceCost(known, c, s, g);
+        if (std::isinf(truth) || (c.connectivity == 4 && grid.cost[s] >= kInscribed)) continue;
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_NEAR(r.cost, truth, 1e-6 * truth) << "trial " << trial << " step " << step;
+      } else {
+        const double truth = c.connectivity == 8 ? BruteForceEscapeCost(grid, c, s, g) : BruteForceCost(grid, c, s, g);
+        if (c.connectivity == 4 && grid.cost[s] >= kInscribed) continue;
+        if (std::isinf(truth)) {
+          EXPECT_FALSE(r.ok);
+          continue;
+        }
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_NEAR(r.cost, truth, 1e-6 * truth) << "trial " << trial << " step " << step;
+      }
+      ++compared;
+      // Change the grid: some cells more costly (kept landmarks), on odd steps some cheaper (dropped).
+      const bool cheaper = step % 2 == 1;
+      for (auto& v : grid.cost) {
+        if (!change(rng)) continue;
+        if (cheaper) v = static_cast<uint8_t>(cost(rng) / 2);
+        else if (v < kInscribed) v = wall(rng) ? kLethal : static_cast<uint8_t>(std::max<int>(v, cost(rng)));
+      }
+      if (cheaper) {
+        const PlanResult after = planner.Plan(grid, ps, pg);
+        dropped += after.landmarks == 0;
+      }
+    }
+  }
+  EXPECT_GT(compared, 60);
+  EXPECT_GT(with_landmarks, 24);  // the landmarks were really used
+  EXPECT_GT(dropped, 10);         // and really dropped when a cell got cheaper
+}
+
+TEST(GlobalPlanner, BackgroundLandmarksAreUsedAndCutTheSearch) {
+  CostGrid grid = Grid(200, 120);
+  for (int x = 0; x < 190; ++x) grid.cost[60 * 200 + x] = kLethal;
+  GlobalPlannerConfig c;
+  c.smooth = false;
+  GlobalPlanner planner(c);
+  const PlanResult a = planner.Plan(grid, Centre(grid, 20, 40), Centre(grid, 20, 80));  // octile, starts nothing
+  EXPECT_EQ(a.landmarks, 0);
+  const PlanResult b = PlanWithLandmarks(&planner, grid, Centre(grid, 20, 40), Centre(grid, 20, 80));
+  ASSERT_TRUE(a.ok);
+  ASSERT_TRUE(b.ok);
+  EXPECT_EQ(b.landmarks, 8);
+  EXPECT_GT(planner.landmark_cpu_ms(), 0.0);
+  EXPECT_NEAR(a.cost, b.cost, 1e-6 * a.cost);
+  EXPECT_LT(b.expanded * 2, a.expanded) << "octile " << a.expanded << ", landmarks " << b.expanded;
+  // A different geometry gets no landmarks from the old one.
+  CostGrid other = Grid(100, 120);
+  EXPECT_EQ(planner.Plan(other, Centre(other, 5, 5), Centre(other, 90, 100)).landmarks, 0);
+}
+
+TEST(GlobalPlanner, OneOffPlannersStartNoBackgroundWorkAndDestructionStopsIt) {
+  CostGrid grid = Grid(600, 600);
+  GlobalPlannerConfig c;
+  {
+    GlobalPlanner once(c);
+    EXPECT_TRUE(once.Plan(grid, Centre(grid, 1, 1), Centre(grid, 590, 590)).ok);
+    EXPECT_EQ(once.landmark_count(), 0u);
+  }
+  GlobalPlanner planner(c);
+  planner.Plan(grid, Centre(grid, 1, 1), Centre(grid, 590, 590));
+  planner.Plan(grid, Centre(grid, 1, 1), Centre(grid, 590, 590));  // starts the computation
+  // Leaving the scope cancels and joins it (a hang or crash here fails the test).
 }
 
 TEST(GlobalPlanner, LandmarksCutTheSearchBehindAWall) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <string>
@@ -127,17 +128,23 @@ int main(int argc, char** argv) {
     GlobalPlannerConfig config;
   };
   std::vector<Variant> variants(5);
-  variants[0].name = "A* 8-connected + smoothing (IANA)";
+  // Variant 0 is the node's default: A* with the background ALT landmarks, measured once they are ready.
+  variants[0].name = "A* 8-conn + smoothing + ALT (IANA default)";
   variants[1].name = "Dijkstra 8-connected + smoothing";
   variants[1].config.use_astar = false;
-  variants[2].name = "A* 8-connected, no smoothing";
+  variants[2].name = "A* 8-connected + ALT, no smoothing";
   variants[2].config.smooth = false;
   variants[3].name = "A* 4-connected (thesis global_planner)";
   variants[3].config.connectivity = 4;
   variants[3].config.smooth = false;
-  variants[4].name = "A* 8-conn + smoothing + 4 landmarks (ALT)";
+  variants[3].config.landmarks = 0;
+  variants[4].name = "A* 8-conn + smoothing, octile only (cfd42ed)";
+  variants[4].config.landmarks = 0;
+  if (getenv("PLANNER_BENCHMARK_LANDMARKS")) variants[0].config.landmarks = atoi(getenv("PLANNER_BENCHMARK_LANDMARKS"));
   std::vector<std::pair<Point2, Point2>> queries;
-  GlobalPlanner probe(variants[0].config);
+  GlobalPlannerConfig probe_config;
+  probe_config.landmarks = 0;
+  GlobalPlanner probe(probe_config);
   int attempts = 0;
   while (static_cast<int>(queries.size()) < pairs && attempts < 100000) {
     ++attempts;
@@ -151,20 +158,24 @@ int main(int argc, char** argv) {
     queries.push_back({s, e});
   }
   std::printf("%zu reachable start/goal pairs >= 20 m apart\n", queries.size());
-  std::vector<double> base_len(queries.size(), 0.0);
+  std::vector<double> base_len(queries.size(), 0.0), base_cost(queries.size(), 0.0);
   for (size_t v = 0; v < variants.size(); ++v) {
     if (!wanted(v)) continue;
     GlobalPlanner planner(variants[v].config);
-    if (v == 4) {
-      // Landmarks from the same grid (no sensed obstacles in this benchmark): a one-off cost per map.
+    if (variants[v].config.use_astar && variants[v].config.landmarks > 0 && !queries.empty()) {
+      // As in the node: the second plan on a grid starts the background computation; plans do not wait.
+      planner.Plan(grid, queries[0].first, queries[0].second);
+      planner.Plan(grid, queries[0].first, queries[0].second);
       const auto l0 = Clock::now();
-      const double lc = CpuMs();
-      planner.SetLandmarks(grid, 4);
-      std::printf("landmark precomputation (%zu Dijkstra runs + seed): CPU %.0f ms, wall %.0f ms\n",
-                  planner.landmark_count(), CpuMs() - lc, Ms(l0, Clock::now()));
+      planner.WaitForLandmarks();
+      std::printf("background landmarks: %zu (+ seed) Dijkstra runs, CPU %.0f ms, wall %.0f ms (%.0f ms waited)\n",
+                  planner.landmark_count(), planner.landmark_cpu_ms(), planner.landmark_wall_ms(),
+                  Ms(l0, Clock::now()));
     }
     double total = 0.0, worst = 0.0, len_ratio = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
-    size_t expanded = 0;
+    size_t expanded = 0, worst_expanded = 0;
+    double cost_diff = 0.0;  // largest relative difference of the grid path cost to variant 0's
+    int used_landmarks = 0;
     for (size_t q = 0; q < queries.size(); ++q) {
       t0 = Clock::now();
       const double c0 = CpuMs();
@@ -172,17 +183,24 @@ int main(int argc, char** argv) {
       const double cpu = CpuMs() - c0;
       const double ms = Ms(t0, Clock::now());
       cpu_total += cpu;
+      if (cpu > cpu_worst) worst_expanded = r.expanded;
       cpu_worst = std::max(cpu_worst, cpu);
+      if (getenv("PLANNER_BENCHMARK_VERBOSE")) std::printf("  pair %zu: CPU %.1f ms, expanded %zu, cost %.1f\n", q, cpu, r.expanded, r.cost);
       total += ms;
       worst = std::max(worst, ms);
       expanded += r.expanded;
+      used_landmarks = std::max(used_landmarks, r.landmarks);
+      if (v == 0) base_cost[q] = r.cost;
+      cost_diff = std::max(cost_diff, std::abs(r.cost - base_cost[q]) / base_cost[q]);
       const double len = PathLength(r.path);
       if (v == 0) base_len[q] = len;
       len_ratio += len / base_len[q];
     }
     const double n = static_cast<double>(queries.size());
-    std::printf("%zu %-40s CPU mean %6.1f ms max %6.1f ms | wall mean %6.1f ms max %6.1f ms | expanded %7.0f | length / IANA's %.3f\n",
-                v, variants[v].name, cpu_total / n, cpu_worst, total / n, worst, expanded / n, len_ratio / n);
+    std::printf("%zu %-44s CPU mean %6.1f ms max %6.1f ms | wall mean %6.1f ms max %6.1f ms | expanded mean %7.0f"
+                " (worst pair %zu) | length / IANA's %.3f | grid cost vs IANA's max rel. diff %.1e | landmarks %d\n",
+                v, variants[v].name, cpu_total / n, cpu_worst, total / n, worst, expanded / n, worst_expanded,
+                len_ratio / n, cost_diff, used_landmarks);
   }
 
   if (!only.empty()) return 0;  // planners only

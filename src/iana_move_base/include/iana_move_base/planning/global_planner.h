@@ -3,9 +3,14 @@
 #ifndef IANA_MOVE_BASE_PLANNING_GLOBAL_PLANNER_H_
 #define IANA_MOVE_BASE_PLANNING_GLOBAL_PLANNER_H_
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "iana_move_base/costmap/grid.h"
@@ -23,6 +28,9 @@ struct GlobalPlannerConfig {
   int unknown_cost = 200;      // [0..252] cell cost assumed for unknown cells when allow_unknown
   bool smooth = true;          // shortcut the grid path where a straight line costs no more
   double goal_tolerance = 0.0; // [m] if the goal cell is blocked, accept the cheapest free cell this close
+  // ALT landmarks (see GlobalPlanner) computed in a background thread from the grids this planner is given;
+  // 0: octile heuristic only. The paths are the same optimum; only the number of cells expanded changes.
+  int landmarks = 8;           // [0..8]
 };
 
 struct Point2 {
@@ -36,6 +44,7 @@ struct PlanResult {
   double cost = 0.0;          // accumulated step cost of the (unsmoothed) grid path
   std::vector<int> cells;     // the grid path (cell indices) before smoothing
   size_t expanded = 0;        // cells taken off the open list (for benchmarks)
+  int landmarks = 0;          // landmarks whose bound the search used (0: octile heuristic alone)
 };
 
 // Open list for A*/Dijkstra with a consistent heuristic, whose popped keys never decrease: a radix heap
@@ -76,25 +85,62 @@ class RadixHeap {
   std::vector<Entry> buckets_[65];  // kept between plans, so no allocation once warmed up
 };
 
+// A* (or Dijkstra) on a CostGrid. With config.landmarks > 0 the A* heuristic is max(octile, ALT bound):
+// ALT (A*, landmarks, triangle inequality; Goldberg & Harrelson 2005) takes exact distances d(L, .) from a
+// few landmarks L (picked farthest-first) over a "floor" grid and uses d(n, goal) >= d(L, goal) - d(L, n),
+// a consistent bound far tighter than the octile distance behind walls, where the octile heuristic makes A*
+// flood whole wings of a building. The bound holds on every grid in which no cell is cheaper than in the
+// floor (then every step of the planned graph exists in the floor's graph at no higher cost); Plan checks
+// that in one pass over the grid and otherwise plans with the octile heuristic alone. The floor is the
+// cell-wise minimum of the grids seen since the geometry last changed (so people walking about stop
+// invalidating it once their cells have been seen free), with unknown cells as free when unknown space may
+// be planned through. The start and inscribed cells (which a start by a wall may escape through, a step the
+// floor's graph lacks) keep the octile bound.
+// It is computed in a background thread (count + 1 Dijkstra runs; at most one at a time, started from the
+// second plan on a geometry so that one-off planners never start it, and idle for at least 4x its own
+// duration between runs); Plan never waits for it.
 class GlobalPlanner {
  public:
   explicit GlobalPlanner(const GlobalPlannerConfig& config) : config_(config) {}
+  ~GlobalPlanner();
+  GlobalPlanner(const GlobalPlanner&) = delete;
+  GlobalPlanner& operator=(const GlobalPlanner&) = delete;
   // Plans from start to goal [m, grid frame] on `grid`.
   PlanResult Plan(const CostGrid& grid, Point2 start, Point2 goal);
   // Step cost into a cell of cost `c`, per cell length; negative if the cell cannot be entered.
   double CellPenalty(uint8_t c, bool escaping) const;
-  // ALT heuristic (A*, landmarks, triangle inequality; Goldberg & Harrelson 2005): exact step-cost distances
-  // from `count` landmarks (picked farthest-first) over `lower_bound`, a grid whose every cell costs no more
-  // than in the grids planned on later (the static layer alone, when sensed obstacles only add cost). Then
-  // d(n, goal) >= d(L, goal) - d(L, n) for every landmark L, a consistent bound that is far tighter than the
-  // octile distance behind walls, where the octile heuristic makes A* flood whole wings of a building.
-  // Plans use it only on grids of the same geometry; it stays valid while `lower_bound` is. Costs `count` + 1
-  // Dijkstra runs over the grid. count 0 forgets the landmarks.
+  // Computes `count` landmarks now, with `lower_bound` (cell-wise no more costly than the grids planned on
+  // later) as the floor, replacing any landmarks. count 0 forgets the landmarks.
   void SetLandmarks(const CostGrid& lower_bound, int count);
-  size_t landmark_count() const { return landmarks_.size(); }
+  // Landmarks in the set Plan would adopt next (0: none yet).
+  size_t landmark_count();
+  // Waits for the background landmark computation, if one runs, and adopts its result (tests, benchmarks).
+  void WaitForLandmarks();
+  // CPU and wall time of the last landmark computation [ms].
+  double landmark_cpu_ms() const { return landmark_cpu_ms_; }
+  double landmark_wall_ms() const { return landmark_wall_ms_; }
   const GlobalPlannerConfig& config() const { return config_; }
 
  private:
+  struct Landmarks {
+    GridGeometry geometry;
+    std::vector<uint8_t> floor;  // FloorKey per cell of the grid the distances were computed on
+    int count = 0;
+    std::vector<float> dist;     // d(L, cell) at [cell * kLandmarkStride + L], rounded down; 1e30 unreachable
+    double cpu_ms = 0.0, wall_ms = 0.0;
+  };
+  static constexpr int kLandmarkStride = 8;
+  // Cell cost -> floor key, monotone in what a cell costs to enter: 0 unknown (if it may be planned
+  // through), 1..254 for costs 0..253 (253 inscribed), 255 lethal (and unknown if it may not be entered).
+  static void FloorKeys(const CostGrid& grid, bool allow_unknown, uint8_t* out);
+  static std::shared_ptr<Landmarks> ComputeLandmarks(const GlobalPlannerConfig& config, const GridGeometry& geometry,
+                                                     std::vector<uint8_t> floor, int count, int seed_hint,
+                                                     const std::atomic<bool>* cancel);
+  // The landmark set valid on `grid`, or null; starts a background computation when there is none, with
+  // landmarks in the part of the map the robot (`start` cell) is in.
+  std::shared_ptr<const Landmarks> LandmarksFor(const CostGrid& grid, int start);
+  // Takes over a finished background result (waits for a running one if `wait`).
+  void AdoptReady(bool wait);
   std::vector<int> Smooth(const CostGrid& grid, const std::vector<int>& cells) const;
   double LineCost(const CostGrid& grid, int a, int b, bool* ok) const;
 
@@ -105,13 +151,21 @@ class GlobalPlanner {
   std::vector<double> g_;
   std::vector<uint8_t> state_;
   std::vector<uint8_t> parent_dir_;  // neighbour index k the cell was reached from
-  // Exact distances over the whole grid from `source` (step costs as in Plan, no escaping); +inf unreachable.
-  void DistancesFrom(const CostGrid& grid, int source, std::vector<float>* dist);
-
   RadixHeap open_;
-  std::vector<std::vector<float>> landmarks_;  // distance from each landmark to every cell
-  GridGeometry landmark_geometry_;
   unsigned run_ = 0;  // 1..126, state_ is cleared when it wraps
+
+  std::shared_ptr<const Landmarks> landmarks_;  // the set in use (planning thread only)
+  std::vector<uint8_t> envelope_;               // cell-wise minimum floor key since the geometry changed
+  GridGeometry envelope_geometry_;
+  int plans_on_envelope_ = 0;
+  std::chrono::steady_clock::time_point next_start_;  // the background computation's duty cycle
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  std::mutex ready_mutex_;
+  std::shared_ptr<const Landmarks> ready_;      // handed over by the worker under ready_mutex_
+  bool worker_running_ = false;                 // planning thread's view: worker_ started, not yet joined
+  std::atomic<bool> worker_finished_{false};
+  double landmark_cpu_ms_ = 0.0, landmark_wall_ms_ = 0.0;
 };
 
 }  // namespace iana_move_base
