@@ -48,6 +48,25 @@ class GroundTruth:
         self.traversable = self.clearance > ROBOT_RADIUS
         _, self.labels = cv2.connectedComponents(self.traversable.astype(np.uint8), connectivity=8)
 
+    def forbid_cliffs(self, world, world_start):
+        """No goal in a cliff (imvs_office's stairwell): the map shows it free, the lidar cannot see a drop, and
+        a robot sent there drops a wheel and stays stuck for every later goal (session 6's first imvs run)."""
+        sx, sy, syaw = world_start
+        c, s = math.cos(-syaw), math.sin(-syaw)
+        for poly in getattr(world, 'cliffs', None) or []:
+            pts = []
+            for wx, wy in poly:  # world into the ground-truth frame (origin = the robot's start pose)
+                x, y = c * (wx - sx) - s * (wy - sy), s * (wx - sx) + c * (wy - sy)
+                pts.append([int((x - self.ox) / self.res), int((y - self.oy) / self.res)])
+            mask = np.zeros((self.h, self.w), np.uint8)
+            cv2.fillPoly(mask, [np.array(pts, np.int32)], 1)
+            # Keep the robot's whole body out, as with walls.
+            grow = int(math.ceil(ROBOT_RADIUS / self.res))
+            mask = cv2.dilate(mask, np.ones((2 * grow + 1, 2 * grow + 1), np.uint8))
+            self.clearance[mask > 0] = 0.0
+            self.traversable[mask > 0] = False
+        _, self.labels = cv2.connectedComponents(self.traversable.astype(np.uint8), connectivity=8)
+
     def cell(self, x, y):
         return int((y - self.oy) / self.res), int((x - self.ox) / self.res)
 
@@ -151,6 +170,7 @@ def main():
     tracks = []
     world_start = (0.0, 0.0, 0.0)
     statics = None         # the world without its people: true gaps to walls, jambs and furniture
+    world = None
     if args.world and load_world is not None:
         world = load_world(args.world)
         tracks = [PersonTrack(spec) for spec in world.people]
@@ -262,6 +282,8 @@ def main():
     rospy.Subscriber('mobile_base/events/bumper', BumperEvent, on_bumper)
     rospy.Subscriber('mobile_base/commands/velocity', Twist, on_cmd)
     truth = GroundTruth(rospy.wait_for_message('sim/ground_truth/map', OccupancyGrid, timeout=60.0))
+    if world is not None:
+        truth.forbid_cliffs(world, world_start)
     tf = tf2_ros.Buffer()
     tf2_ros.TransformListener(tf)
     client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
