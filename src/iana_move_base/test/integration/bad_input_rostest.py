@@ -158,7 +158,8 @@ class BadInput(unittest.TestCase):
             self.assertTrue(any(abs(v) > 1e-3 or abs(w) > 1e-3 for _, v, w in self.cmds), 'robot never commanded')
         self.assertIsNotNone(self.plan)
         self.assertGreater(len(self.plan.poses), 10)
-        self.assertIsNotNone(self.global_costmap)
+        # The global costmap is published at 0.5 Hz: wait for one instead of asserting at once.
+        self.assertTrue(self.wait_for_costmap(lambda m: True), 'no global costmap published')
         self.assertEqual(self.global_costmap.info.width, 200)
         self.assertEqual(self.client.get_state(), GoalStatus.ACTIVE)
 
