@@ -15,3 +15,7 @@ GlobalPlanner:
   cost_factor: 0.8
   smooth_path: true      # straight shortcuts where they cost no more than the grid path (any-angle result)
   default_tolerance: 0.0 # [m] 0: a goal on a blocked cell is refused with a reason instead of moved
+  # [0..8] ALT landmarks computed in a background thread once a map has been planned on twice (1.7-1.9 s CPU
+  # on a 60 x 60 m map at 5 cm); the worst plan there drops from ~120-150 to 66-74 ms CPU with the same optimal
+  # paths (docs/move_base/planner_speed.md). 0: octile heuristic only, no background thread.
+  landmarks: 8

@@ -27,11 +27,16 @@ GlobalPlannerConfig ReadPlannerConfig(ros::NodeHandle& pnh) {
   p.param("unknown_cost", c.unknown_cost, 200);
   p.param("smooth_path", c.smooth, true);
   p.param("default_tolerance", c.goal_tolerance, 0.0);
+  p.param("landmarks", c.landmarks, 8);
   if (c.connectivity != 4 && c.connectivity != 8) {
     ROS_ERROR("GlobalPlanner/connectivity must be 4 or 8, not %d; using 8", c.connectivity);
     c.connectivity = 8;
   }
   c.unknown_cost = std::max(0, std::min(252, c.unknown_cost));
+  if (c.landmarks < 0 || c.landmarks > 8) {
+    ROS_ERROR("GlobalPlanner/landmarks must be in [0, 8], not %d; using 8", c.landmarks);
+    c.landmarks = 8;
+  }
   return c;
 }
 
