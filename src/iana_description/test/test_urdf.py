@@ -55,3 +55,17 @@ def test_kobuki_radius_and_lidar_mount():
     laser_joint = [j for j in root.findall('joint') if j.get('name') == 'laser_joint'][0]
     yaw = float(laser_joint.find('origin').get('rpy').split()[2])
     assert abs(yaw - math.pi) < 1e-6
+
+
+def test_wheel_joints_match_kobuki_node_joint_states():
+    # kobuki_node publishes joint_states for these two names; without them in the model robot_state_publisher
+    # cannot place the wheels.
+    _, joints, parent_of = _model()
+    left, right = joints['wheel_left_joint'], joints['wheel_right_joint']
+    for joint in (left, right):
+        assert joint.get('type') == 'continuous'
+        assert joint.find('parent').get('link') == 'base_link'
+    y_left = float(left.find('origin').get('xyz').split()[1])
+    y_right = float(right.find('origin').get('xyz').split()[1])
+    assert abs((y_left - y_right) - 0.230) < 1e-6   # Kobuki wheel base
+    assert y_left > 0 > y_right                     # REP 103: y to the left

@@ -34,6 +34,35 @@
     <origin xyz="0 0 0.0102" rpy="0 0 0"/>
   </joint>
 
+  <!-- Kobuki drive wheels (radius 0.035 m, 0.021 m wide, wheel base 0.230 m; kobuki_description's numbers, see
+       ../shared/notes/hardware-protocols.md). Continuous joints named as kobuki_node's joint_states, so
+       robot_state_publisher places them when iana_kobuki drives the real base. Axis z of the wheel frame = the
+       axle, pointing left: a positive angle rolls the wheel forward. -->
+  <link name="wheel_left_link">
+    <visual>
+      <geometry><cylinder radius="0.035" length="0.021"/></geometry>
+      <material name="kobuki_black"/>
+    </visual>
+  </link>
+  <joint name="wheel_left_joint" type="continuous">
+    <parent link="base_link"/>
+    <child link="wheel_left_link"/>
+    <origin xyz="0 0.115 0.025" rpy="-1.5707963268 0 0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <link name="wheel_right_link">
+    <visual>
+      <geometry><cylinder radius="0.035" length="0.021"/></geometry>
+      <material name="kobuki_black"/>
+    </visual>
+  </link>
+  <joint name="wheel_right_joint" type="continuous">
+    <parent link="base_link"/>
+    <child link="wheel_right_link"/>
+    <origin xyz="0 -0.115 0.025" rpy="-1.5707963268 0 0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+
   <!-- RPLidar A1 on the middle plate, rotated 180°: scan angle 0 points backwards. -->
   <link name="laser">
     <visual>
