@@ -52,3 +52,7 @@ bumper:
   # not marked: a person's touch would otherwise close a door or corridor to later goals for keep_time (120 s).
   # The mover's centroid is its visible arc, within its radius of the contact; the side marks are 7 cm off the middle.
   mover_margin: 0.15
+  # [s] a press is marked only while the robot drives forward (odometry > 0.02 m/s, or a forward command within
+  # this long: the simulator and the Kobuki stop the wheels at contact). Static things cannot press the front
+  # bumpers of a round robot that stands, turns or backs off; a person walking into it can.
+  forward_window: 0.5

@@ -12,6 +12,13 @@ namespace {
 constexpr double kStraightGoalRange = 0.4;
 // [m] added to the goal distance of points with no way to the target inside the local costmap.
 constexpr double kDisconnectedPenalty = 20.0;
+// [rad] heading steps of the rest of an in-place turn, and [m per rad] its cost (nearer headings win ties).
+constexpr double kSweepStep = 0.1;
+constexpr double kSweepPenalty = 0.05;
+// [m] the in-place turn direction stays latched until the robot has moved this far (dwa's oscillation_reset_dist),
+// and turning in place the other way meanwhile costs this much score.
+constexpr double kTurnLatchReset = 0.05;
+constexpr double kTurnBackPenalty = 1000.0;
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -88,6 +95,11 @@ double DwaPlanner::GoalDistance(const CostGrid& costmap, const Point2& target, d
   // points rank below every connected one but still among themselves.
   if (!std::isfinite(f)) return straight + kDisconnectedPenalty;
   return std::max(straight, static_cast<double>(f));
+}
+
+bool DwaPlanner::FacesAnObstacle(const CostGrid& costmap, double fx, double fy) const {
+  int mx, my;
+  return !costmap.geometry.WorldToMap(fx, fy, &mx, &my) || costmap.At(mx, my) >= kInscribed;
 }
 
 bool DwaPlanner::SimulateFor(double duration, const CostGrid& costmap, const Pose2& pose, const Velocity& vel,
@@ -273,6 +285,9 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
   }
   const Point2 goal = plan.back();
   const double dt = config_.control_period;
+  if (turn_latch_ != 0 && std::hypot(pose.x - turn_latch_pose_.x, pose.y - turn_latch_pose_.y) > kTurnLatchReset) {
+    turn_latch_ = 0;
+  }
   const double goal_dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
   if (goal_dist <= config_.xy_goal_tolerance) xy_reached_ = true;  // latched: no re-approach on drift
 
@@ -378,10 +393,30 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
         fx += config_.forward_point_distance * std::cos(end.yaw);
         fy += config_.forward_point_distance * std::sin(end.yaw);
       }
-      const double d_goal = GoalDistance(costmap, lg, fx, fy);
+      double d_goal = GoalDistance(costmap, lg, fx, fy);
+      if (std::fabs(v) < 1e-3 && std::fabs(w) > 1e-3 && FacesAnObstacle(costmap, fx, fy)) {
+        // An in-place turn whose forward point is still in an obstacle's inscribed zone (the robot starts facing
+        // the side of a box) is judged by where it is going: the best forward point on the rest of its half turn.
+        // Otherwise the first 0.6 rad of the turn towards the plan, deeper along the box, looked worse than a turn
+        // the other way, and the robot crept along the box's other side into its far corner (test_room_obstacles,
+        // start yaw 0.82).
+        const double dir = w > 0.0 ? 1.0 : -1.0;
+        const double turned = std::fabs(Wrap(end.yaw - pose.yaw));
+        for (double extra = kSweepStep; turned + extra <= M_PI + 1e-9; extra += kSweepStep) {
+          const double yaw = end.yaw + dir * extra;
+          const double sx = end.x + config_.forward_point_distance * std::cos(yaw);
+          const double sy = end.y + config_.forward_point_distance * std::sin(yaw);
+          d_goal = std::min(d_goal, GoalDistance(costmap, lg, sx, sy) + kSweepPenalty * extra);
+        }
+      }
+      // Turning back the way the robot has just turned in place, without having moved since, is the oscillation
+      // of a robot between two headings whose forward points each look better from the other one (ROS
+      // dwa_local_planner's oscillation costs do the same): only if nothing else is left.
+      const bool turns_back = std::fabs(v) < 1e-3 && turn_latch_ != 0 && (w > 0.0 ? 1 : -1) != turn_latch_;
       const double score = config_.path_distance_bias * d_path + config_.goal_distance_bias * d_goal +
                            config_.occdist_scale * max_cost +
-                           config_.mover_scale * std::max(0.0, config_.mover_comfort - mover_gap);
+                           config_.mover_scale * std::max(0.0, config_.mover_comfort - mover_gap) +
+                           (turns_back ? kTurnBackPenalty : 0.0);
       if (score < best_score) {
         best_score = score;
         result.cmd = {v, w};
@@ -410,6 +445,10 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
       DwaResult yielding = result;
       if (Yield(costmap, pose, current, arc_gap, result.cmd, &yielding)) return yielding;
     }
+  }
+  if (std::fabs(result.cmd.v) < 1e-3 && std::fabs(result.cmd.w) > 1e-3) {
+    if (turn_latch_ == 0) turn_latch_pose_ = pose;
+    turn_latch_ = result.cmd.w > 0.0 ? 1 : -1;
   }
   result.ok = true;
   return result;

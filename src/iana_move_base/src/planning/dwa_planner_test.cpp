@@ -182,9 +182,13 @@ TEST(DwaPlanner, GetsAroundABoxCornerInsteadOfTurningOnTheSpot) {
   segment({0.25, -0.21}, {1.15, -0.21});
   segment({1.15, -0.21}, {1.3, 0.6});
   plan.push_back({1.3, 0.6});
-  // Headings the robot had while stuck. (Facing the box's side, yaw 0.82, it still creeps up along the box
-  // and stalls at its other corner: not solved yet.)
-  for (double yaw : {0.0, 0.55, -1.3}) {
+  // Headings the robot had while stuck. Facing the box's side (0.82 in the benchmark, 1.0, 1.2, 2.0) it used to
+  // turn in place away from the plan — the first part of the turn towards it points deeper along the box's
+  // bottom — and creep up along the box's other side into its far corner, where it stalled; an in-place turn
+  // facing an obstacle is now judged by the rest of its half turn. That alone made it turn back and forth at 0.55,
+  // 0.7, 1.0 and 1.2 (each heading's forward point looks better from the other), so an in-place turn does not
+  // reverse until the robot has moved 5 cm.
+  for (double yaw : {0.0, 0.55, -1.3, 0.82, 0.7, 1.0, 1.2, 2.0}) {
     DwaPlanner dwa{DwaConfig()};
     const DriveRun run = Drive(scene, &dwa, {0.0, 0.0, yaw}, plan, 0.0, 300);
     EXPECT_FALSE(run.touched) << "start yaw " << yaw;

@@ -149,6 +149,11 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   scan_sub_ = nh.subscribe("scan", 2, &MoveBaseRos::OnScan, this);
   odom_sub_ = nh.subscribe("odom", 5, &MoveBaseRos::OnOdom, this);
   pnh.param("bumper/mark_distance", bumper_mark_distance_, bumper_mark_distance_);
+  pnh.param("bumper/forward_window", bumper_forward_window_, bumper_forward_window_);
+  if (!(bumper_forward_window_ >= 0.0) || bumper_forward_window_ > 5.0) {
+    ROS_ERROR("bumper/forward_window %.3f s must be in [0, 5]; using 0.5", bumper_forward_window_);
+    bumper_forward_window_ = 0.5;
+  }
   pnh.param("bumper/mover_margin", bumper_mover_margin_, bumper_mover_margin_);
   if (!(bumper_mover_margin_ >= 0.0) || bumper_mover_margin_ > 0.5) {
     ROS_ERROR("bumper/mover_margin %.3f m must be in [0, 0.5]; using 0.15", bumper_mover_margin_);
@@ -177,6 +182,7 @@ void MoveBaseRos::PublishVelocity(double v, double w) {
   t.linear.x = v;
   t.angular.z = w;
   cmd_pub_.publish(t);
+  if (v > kDrivingForward) last_forward_cmd_ = ros::Time::now();
 }
 
 void MoveBaseRos::Stop() { PublishVelocity(0.0, 0.0); }
@@ -319,6 +325,19 @@ void MoveBaseRos::OnBumper(const iana_msgs::BumperEvent::ConstPtr& event) {
   std::vector<Point2> points;
   for (const double offset : {-M_PI / 9.0, 0.0, M_PI / 9.0}) {
     points.push_back({r * std::cos(centre + offset), r * std::sin(centre + offset)});
+  }
+  // Glass or a low object can press a bumper only while the robot drives forward into it (the bumpers cover the
+  // front half of a round base: turning in place or backing off cannot press them against something static).
+  // A press while the robot stood, turned or backed off was something moving into it — a person, often from the
+  // lidar's dead angle before the tracker calls him a mover — and a 120 s mark there closed a door to the goal in
+  // session 6's first imvs_office run (then 6 contacts with the same person, the goal timed out).
+  const bool driving = (have_odom_ && odom_velocity_.v > kDrivingForward) ||
+                       (!last_forward_cmd_.isZero() &&
+                        (ros::Time::now() - last_forward_cmd_).toSec() <= bumper_forward_window_);
+  if (!driving) {
+    ROS_WARN("move_base: %s bumper pressed while the robot was not driving forward: something moved into it; "
+             "not marked", name);
+    return;
   }
   if (track_movers_) {
     // A walking person who touched the robot is no lasting obstacle: his echo is at the contact point.

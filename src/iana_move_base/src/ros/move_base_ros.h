@@ -91,6 +91,10 @@ class MoveBaseRos {
   ros::Subscriber simple_goal_sub_, scan_sub_, odom_sub_, bumper_sub_;
   // [m] beyond a tracked mover's radius: a bumper contact point this close to it is the mover, not marked
   double bumper_mover_margin_ = 0.15;
+  // [s] a bumper press this soon after the last forward command is the robot's own push (marked)
+  double bumper_forward_window_ = 0.5;
+  static constexpr double kDrivingForward = 0.02;  // [m/s] slower counts as not driving forward
+  ros::Time last_forward_cmd_;
   double bumper_mark_distance_ = 0.03;  // [m] beyond robot_radius: where a pressed bumper's obstacle is marked
   ros::ServiceServer make_plan_srv_, clear_srv_;
   ros::Timer control_timer_;

@@ -14,7 +14,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from iana_msgs.msg import BumperEvent
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
-from nav_msgs.msg import OccupancyGrid, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
 from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Empty
@@ -207,6 +207,22 @@ class BadInput(unittest.TestCase):
         def lethal_ahead(m):
             return any(m.data[y * 200 + x] == 100 for x in (103, 104, 105) for y in (99, 100))
         self.assertTrue(self.wait_for_costmap(lambda m: not lethal_ahead(m)), 'cell ahead lethal before the bump')
+        # Standing robot (no odometry, no forward command): a press is something moving into it, not marked.
+        bumper_pub.publish(BumperEvent(bumper=BumperEvent.CENTER, state=BumperEvent.PRESSED))
+        # 4.5 s: more than two periods of the 0.5 Hz global costmap.
+        self.assertFalse(self.wait_for_costmap(lethal_ahead, 4.5), 'a press on the standing robot was marked')
+        # Driving forward (odometry 0.2 m/s) into glass: marked.
+        odom_pub = rospy.Publisher('odom', Odometry, queue_size=5)
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while odom_pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.1)
+        driving = Odometry()
+        driving.header.frame_id = 'odom'
+        driving.child_frame_id = 'base_footprint'
+        driving.pose.pose.orientation.w = 1.0
+        driving.twist.twist.linear.x = 0.2
+        odom_pub.publish(driving)
+        rospy.sleep(0.5)
         bumper_pub.publish(BumperEvent(bumper=7, state=BumperEvent.PRESSED))  # no such bumper: logged, ignored
         bumper_pub.publish(BumperEvent(bumper=BumperEvent.CENTER, state=BumperEvent.PRESSED))
         bumper_pub.publish(BumperEvent(bumper=BumperEvent.CENTER, state=BumperEvent.RELEASED))

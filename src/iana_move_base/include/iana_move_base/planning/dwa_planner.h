@@ -111,7 +111,10 @@ class DwaPlanner {
   // `traj` (poses `duration` / (size - 1) apart) and then standing at its end; +inf without movers.
   double PredictedGap(const std::vector<Pose2>& traj, double duration, double horizon) const;
   // Forgets the latched "goal position reached" state (new goal).
-  void Reset() { xy_reached_ = false; }
+  void Reset() {
+    xy_reached_ = false;
+    turn_latch_ = 0;
+  }
   const DwaConfig& config() const { return config_; }
   // Distance [m] from every cell of `costmap` to the cell of `target`, travelling around obstacles
   // (8-connected, octile steps); cells in the inscribed zone cost kInscribedDetour times their length, lethal
@@ -120,6 +123,8 @@ class DwaPlanner {
   static constexpr float kInscribedDetour = 10.0f;
 
  private:
+  // True if the forward point (fx, fy) [m] lies in an obstacle's inscribed zone, on one, or off the costmap.
+  bool FacesAnObstacle(const CostGrid& costmap, double fx, double fy) const;
   // Goal distance [m] of point (x, y): around obstacles, or straight when close to the target.
   double GoalDistance(const CostGrid& costmap, const Point2& target, double x, double y) const;
   // Fills `result` with a yielding command and returns true if a mover threatens the robot standing at `pose`
@@ -132,6 +137,8 @@ class DwaPlanner {
   std::vector<MovingObstacle> movers_;
   const std::vector<uint8_t>* observed_ = nullptr;
   bool xy_reached_ = false;
+  int turn_latch_ = 0;  // direction (+1 left, -1 right) of the last in-place turn, 0 once the robot has moved
+  Pose2 turn_latch_pose_;
   std::vector<float> field_;
   std::vector<std::pair<float, int>> heap_;
 };
