@@ -58,6 +58,42 @@ GridGeometry Grid5cm(double origin_x, double origin_y, int width, int height) {
   return g;
 }
 
+// The inflated costs of a 2.5 m corridor on grid g (walls in rows 4-5 and 54-55: y = +-1.25 m for a grid whose
+// corner is at y = -1.5 m) with every finite scan point as a lethal cell.
+CostGrid CorridorCosts(const GridGeometry& g, const std::vector<Point2>& scan) {
+  CostGrid grid;
+  grid.Reset(g, kFree);
+  for (int mx = 0; mx < g.width; ++mx) {
+    for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
+  }
+  for (const Point2& p : scan) {
+    int mx, my;
+    if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
+  }
+  InflationConfig inflation;
+  Inflate(inflation, &grid);
+  return grid;
+}
+
+// The unicycle base after dt s at velocity vel.
+Pose2 Step(const Pose2& robot, const Velocity& vel, double dt) {
+  Pose2 next = robot;
+  next.x += vel.v * dt * std::cos(robot.yaw);
+  next.y += vel.v * dt * std::sin(robot.yaw);
+  next.yaw += vel.w * dt;
+  return next;
+}
+
+// One control cycle at time t: the tracker sees the scan, DWA plans on the corridor's costs with its movers.
+DwaResult TrackAndPlan(double t, const GridGeometry& g, const std::vector<Point2>& scan, const Pose2& robot,
+                       const Velocity& vel, const std::vector<Point2>& plan, bool predict,
+                       MovingObstacleTracker* tracker, DwaPlanner* dwa) {
+  const CostGrid grid = CorridorCosts(g, scan);
+  tracker->Update(t, {robot.x, robot.y}, scan);
+  dwa->SetMovers(predict ? tracker->Movers() : std::vector<MovingObstacle>());
+  return dwa->ComputeVelocity(grid, robot, vel, plan, 0.0);
+}
+
 std::vector<Segment> Box(double cx, double cy, double half) {
   return {{cx - half, cy - half, cx + half, cy - half}, {cx + half, cy - half, cx + half, cy + half},
           {cx + half, cy + half, cx - half, cy + half}, {cx - half, cy + half, cx - half, cy - half}};
@@ -218,32 +254,16 @@ CorridorRun RunCorridor(bool predict, double person_y) {
   Pose2 robot{0.0, 0.0, 0.0};
   Velocity vel;
   CorridorRun run;
-  InflationConfig inflation;
   for (int k = 0; k < 400; ++k) {
     const double t = 0.1 * k;
     const Circle person{7.0 - 0.9 * t, person_y, kPerson};
     const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
-    CostGrid grid;
-    grid.Reset(g, kFree);
-    for (int mx = 0; mx < g.width; ++mx) {
-      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;  // walls at y = +-1.25
-    }
-    for (const Point2& p : scan) {
-      int mx, my;
-      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    Inflate(inflation, &grid);
-    tracker.Update(t, {robot.x, robot.y}, scan);
-    dwa.SetMovers(predict ? tracker.Movers() : std::vector<MovingObstacle>());
-    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, predict, &tracker, &dwa);
     vel = r.ok ? r.cmd : Velocity();
     // The base follows the command for one period, then the person steps.
     for (int s = 0; s < 10; ++s) {
       const double dt = 0.01, tt = t + s * dt;
-      Pose2 next = robot;
-      next.x += vel.v * dt * std::cos(robot.yaw);
-      next.y += vel.v * dt * std::sin(robot.yaw);
-      next.yaw += vel.w * dt;
+      const Pose2 next = Step(robot, vel, dt);
       const double gap = std::hypot(next.x - (7.0 - 0.9 * tt), next.y - person_y) - kRobot - kPerson;
       if (gap < 0.0 && vel.v > 0.0) break;  // the simulator stops a robot at contact
       robot = next;
@@ -285,34 +305,18 @@ double RunStandingEncounter(const DwaConfig& config, double person_y, double per
   MovingObstacleTracker tracker;
   Pose2 robot{0.0, 0.0, 0.0};
   Velocity vel;
-  InflationConfig inflation;
   double min_gap = std::numeric_limits<double>::infinity();
   const double x0 = person_vx < 0.0 ? 5.0 : -5.0;
   for (int k = 0; k < 150; ++k) {
     const double t = 0.1 * k;
     const Circle person{x0 + person_vx * t, person_y, kPerson};
     const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
-    CostGrid grid;
-    grid.Reset(g, kFree);
-    for (int mx = 0; mx < g.width; ++mx) {
-      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    for (const Point2& p : scan) {
-      int mx, my;
-      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    Inflate(inflation, &grid);
-    tracker.Update(t, {robot.x, robot.y}, scan);
-    dwa.SetMovers(tracker.Movers());
-    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
     vel = r.ok ? r.cmd : Velocity();
     for (int s = 0; s < 10; ++s) {
       const double dt = 0.01, tt = t + s * dt;
       // The simulator's people walk on through a standing robot; a moving robot is stopped at contact.
-      Pose2 next = robot;
-      next.x += vel.v * dt * std::cos(robot.yaw);
-      next.y += vel.v * dt * std::sin(robot.yaw);
-      next.yaw += vel.w * dt;
+      const Pose2 next = Step(robot, vel, dt);
       const double gap_next = std::hypot(next.x - (x0 + person_vx * tt), next.y - person_y) - kRobot - kPerson;
       if (gap_next >= 0.0) robot = next;
       min_gap = std::min(min_gap, std::hypot(robot.x - (x0 + person_vx * tt), robot.y - person_y) - kRobot - kPerson);
@@ -379,35 +383,19 @@ OvertakenRun RunOvertaken(double person_y) {
   MovingObstacleTracker tracker;
   Pose2 robot{0.0, 0.0, 0.0};
   Velocity vel;
-  InflationConfig inflation;
   OvertakenRun run;
   for (int k = 0; k < 300; ++k) {
     const double t = 0.1 * k;
     const Circle person{kX0 + kVx * t, person_y, kPerson};
     const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
-    CostGrid grid;
-    grid.Reset(g, kFree);
-    for (int mx = 0; mx < g.width; ++mx) {
-      for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    for (const Point2& p : scan) {
-      int mx, my;
-      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    Inflate(inflation, &grid);
-    tracker.Update(t, {robot.x, robot.y}, scan);
-    dwa.SetMovers(tracker.Movers());
-    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, 0.0);
+    const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
     vel = r.ok ? r.cmd : Velocity();
     if (r.yielding && std::isnan(run.first_yield_offset)) {
       run.first_yield_offset = std::fabs(r.best_trajectory.back().y - person_y);
     }
     for (int s = 0; s < 10; ++s) {
       const double dt = 0.01, tt = t + s * dt;
-      Pose2 next = robot;
-      next.x += vel.v * dt * std::cos(robot.yaw);
-      next.y += vel.v * dt * std::sin(robot.yaw);
-      next.yaw += vel.w * dt;
+      const Pose2 next = Step(robot, vel, dt);
       const double gap_next = std::hypot(next.x - (kX0 + kVx * tt), next.y - person_y) - kRobot - kPerson;
       if (gap_next >= 0.0) robot = next;  // the simulator lets an overlapped robot only increase the gap
       run.min_gap = std::min(run.min_gap, std::hypot(robot.x - (kX0 + kVx * tt), robot.y - person_y) - kRobot - kPerson);
@@ -432,13 +420,7 @@ TEST(MovingObstacleTracker, AtItsGoalTheRobotStepsOutOfAFasterWalkersLaneInstead
   // Running ahead at 0.5 m/s keeps more than mover_comfort from him for the 3 s horizon, and so, with the gap
   // capped at mover_comfort, tied with stepping aside; he catches up after the horizon (imvs_office, session 5).
   const GridGeometry g = Grid5cm(-4.0, -1.5, 160, 60);
-  CostGrid grid;
-  grid.Reset(g, kFree);
-  for (int mx = 0; mx < g.width; ++mx) {
-    for (int my : {4, 5, 54, 55}) grid.cost[g.Index(mx, my)] = kLethal;
-  }
-  InflationConfig inflation;
-  Inflate(inflation, &grid);
+  const CostGrid grid = CorridorCosts(g, {});
   for (double person_y : {0.0, 0.15, -0.15}) {
     DwaPlanner dwa{DwaConfig()};
     const MovingObstacle walker{-2.5, person_y, 0.9, 0.0, 0.22};
