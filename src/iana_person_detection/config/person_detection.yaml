@@ -9,9 +9,9 @@ haar_min_size: 30               # px in the scaled image: smallest Haar face sea
 detection_threads: 2            # HOG's full detection runs on this many column strips in parallel threads (dlib releases
                                 # the GIL), so a frame uses the robot's 2 cores: at the home tilt 78.3 ms CPU in 2 strips vs
                                 # 65.6 in one (+19 %: the overlap), wall time about half with a free second core, the same
-                                # faces found (benchmark_face_band.py --strips 2). 1 = one thread (a busy second core)
+                                # faces found (benchmark_face_band.py --strips 2). 1 = one thread (a busy second core); allowed 1..8
 hog_strip_overlap: 192          # px at full resolution shared by neighbouring strips: a face box up to ~130 px wide (0.8 m
-                                # away, the nearest of interest) crossing the cut lies whole in one strip
+                                # away, the nearest of interest) crossing the cut lies whole in one strip; >= 0
 start_x: -1                     # px; ROI [start_x, end_x) x [start_y, end_y) in full resolution; -1 = whole image
 end_x: 700                      # px
 start_y: 0                      # px

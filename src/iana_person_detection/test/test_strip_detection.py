@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from iana_person_detection.face_detection import DetectorConfig, StripHogDetector, create_detector, detect_faces
+from iana_person_detection.face_detection import (DetectorConfig, StripHogDetector, check_strip_settings,
+                                                   create_detector, detect_faces)
 from iana_person_detection.image_conversion import CameraImage
 from iana_person_detection.pipeline import PersonDetectionPipeline, PipelineConfig
 
@@ -66,3 +67,18 @@ def test_pipeline_gives_the_same_faces_from_a_camera_image(detectors):
     from_buffer = pipeline.process(CameraImage("bgr8", 720, 1280, 1280 * 3, bgr.tobytes()), 0.0, max_face_row=504)
     assert len(from_array.faces) == 1 and from_buffer.faces == from_array.faces
     assert from_buffer.embedded == from_array.embedded == 1
+
+
+@pytest.mark.parametrize("threads, overlap, expected, messages", [
+    (2, 192, (2, 192), 0),            # the node's default is kept
+    (0, 192, (1, 192), 1),            # no thread: one detector
+    (-3, 192, (1, 192), 1),
+    (1000, 192, (1, 192), 1),         # a detector per strip would be built
+    (2, -40, (2, 192), 1),            # a negative overlap would lose faces on the cut
+    (-1, -1, (1, 192), 2),
+])
+def test_out_of_range_strip_settings_are_replaced_and_reported(threads, overlap, expected, messages):
+    checked, errors = check_strip_settings(DetectorConfig(hog_threads=threads, hog_strip_overlap=overlap))
+    assert (checked.hog_threads, checked.hog_strip_overlap) == expected
+    assert len(errors) == messages
+    assert all(("detection_threads" in e) or ("hog_strip_overlap" in e) for e in errors)

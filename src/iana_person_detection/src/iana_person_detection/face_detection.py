@@ -8,7 +8,7 @@ full-resolution image (thesis §3.9.2.2), so only the boxes cross that boundary.
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -161,6 +161,26 @@ def _find_cascade(name: str) -> str:
             return candidate
     raise ModelError("Haar cascade %s not found in %s (Debian package opencv-data)"
                      % (name, ", ".join(HAAR_CASCADE_DIRS)))
+
+
+MAX_DETECTION_THREADS = 8   # a 2-core robot gains nothing from more strips; each one holds a dlib detector
+
+
+def check_strip_settings(config: DetectorConfig) -> Tuple[DetectorConfig, List[str]]:
+    """The config with an out-of-range hog_threads / hog_strip_overlap replaced by a safe value, and one
+    message per replacement (the node logs them and keeps running). A negative overlap would lose faces on
+    the cuts, a huge thread count would build a detector per strip."""
+    errors = []
+    threads, overlap = config.hog_threads, config.hog_strip_overlap
+    if not 1 <= threads <= MAX_DETECTION_THREADS:
+        errors.append("detection_threads must be in [1, %d], got %r; using 1 (one detector, no strips)"
+                      % (MAX_DETECTION_THREADS, threads))
+        threads = 1
+    if overlap < 0:
+        default = DetectorConfig.hog_strip_overlap
+        errors.append("hog_strip_overlap must be >= 0 px, got %r; using %d" % (overlap, default))
+        overlap = default
+    return replace(config, hog_threads=threads, hog_strip_overlap=overlap), errors
 
 
 def create_detector(config: DetectorConfig):

@@ -19,7 +19,7 @@ from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import Header
 
 from .face_band import FaceBand, FaceBandConfig, TiltHistory, detectable_distance, min_detected_face_px
-from .face_detection import DetectorConfig, ModelError, create_detector
+from .face_detection import DetectorConfig, ModelError, check_strip_settings, create_detector
 from .face_embedding import FaceEmbedder
 from .face_matching import Gallery, KnownPerson
 from .image_conversion import CameraImage, ImageError, rgb_to_fields
@@ -43,6 +43,9 @@ def read_config() -> PipelineConfig:
         haar_min_size=int(p("haar_min_size", d.haar_min_size)),
         hog_threads=int(p("detection_threads", d.hog_threads)),
         hog_strip_overlap=int(p("hog_strip_overlap", d.hog_strip_overlap)))
+    detector, errors = check_strip_settings(detector)
+    for error in errors:
+        rospy.logerr(error)
     tracker = TrackerConfig(
         match_threshold=float(p("match_threshold", t.match_threshold)),
         min_track_frames=int(p("min_track_frames", t.min_track_frames)),
