@@ -43,9 +43,16 @@ phrases:
 # once so the forward zoom camera can read the sign, then explore on. false: never detour.
 read_signs_while_exploring: true
 
-# s at the viewpoint before giving up on a sign; the text node needs a few sharp zoom frames
-# (OCR of one frame takes ~1 s on this CPU), and a sign it reads ends the wait earlier.
-sign_dwell_sec: 6.0
+# s at the viewpoint at most before giving up on a sign; the text node needs a few sharp zoom
+# frames (OCR of one frame takes ~1 s on this CPU), and a sign it reads ends the wait earlier.
+# With sign_read_frames this is only the cap (no text node running, or one starved of CPU).
+sign_dwell_sec: 12.0
+
+# OCR results (texts_in_image) of frames taken at the viewpoint before ReadSign gives up on the
+# sign; 0 = wait sign_dwell_sec. Counted, not timed: under load the text node reads fewer frames
+# a second, and the 6 s wait of issue 9's full-stack runs then saw one frame or two. 3: the
+# door-sign mapper keeps a name line read twice, and one of three frames is often blurred.
+sign_read_frames: 3
 
 # m. Viewpoints closer than this are one viewpoint (a sign re-estimated from new views moves
 # its viewpoint by centimetres; it must not cause a second detour).

@@ -5,6 +5,7 @@ import pytest
 from conftest import FakeActionPort, FakePersonStore
 
 from iana_controller.controller import Controller, ControllerConfig, Ports
+from iana_controller.frame_log import FrameLog
 from iana_controller.ports import Pose
 from iana_controller.sign_viewpoints import SignViewpoints
 from iana_controller.task import TaskState
@@ -287,3 +288,68 @@ def test_sign_viewpoints_claims_are_released_only_by_leaving_the_list():
     signs.update([])
     signs.update([SIGN_A])
     assert signs.next_unclaimed() is None
+
+
+def _frames_rig(phrases, frames=3, dwell=12.0):
+    log = FrameLog()
+    r = Rig(phrases, sign_dwell=dwell, sign_frames=frames)
+    r.ports.frames_read_since = log.count_since
+    return r, log
+
+
+def test_read_sign_leaves_after_n_frames_read_at_the_viewpoint(phrases):
+    rig, log = _frames_rig(phrases)
+    rig.explore()
+    rig.controller.sign_viewpoints([SIGN_A])
+    rig.tick()
+    read = rig.running()
+    log.add(rig.now - 0.05)  # taken while driving there: does not count
+    rig.arrive()
+    for _ in range(2):
+        rig.tick(1.0)
+        log.add(rig.now - 0.5)
+    rig.tick(0.1)
+    assert rig.running() is read and rig.visited == []  # 2 of 3 frames
+    rig.tick(1.0)
+    log.add(rig.now - 0.5)
+    rig.tick(0.1)
+    assert read.state == TaskState.SHUTDOWN and read.outcome.succeeded and "3 frames" in read.outcome.reason
+    assert rig.visited == [SIGN_A] and rig.running().type_name == "Explore"
+
+
+def test_frames_that_do_not_come_leave_at_the_cap_and_a_broken_counter_is_the_cap(phrases):
+    rig, log = _frames_rig(phrases, dwell=12.0)
+    rig.explore()
+    rig.controller.sign_viewpoints([SIGN_A])
+    rig.tick()
+    read = rig.running()
+    rig.arrive()
+    log.add(rig.now + 1.0)  # one frame only in 11 s: a starved text node
+    rig.tick(1.0, times=11)
+    assert rig.running() is read
+    rig.tick(1.0, times=2)
+    assert read.state == TaskState.SHUTDOWN and "12.0 s" in read.outcome.reason
+
+    def broken(_t):
+        raise RuntimeError("no counter")
+    rig2 = Rig(phrases, sign_dwell=6.0, sign_frames=3)
+    rig2.ports.frames_read_since = broken
+    rig2.explore()
+    rig2.controller.sign_viewpoints([SIGN_A])
+    rig2.tick()
+    read = rig2.running()
+    rig2.arrive()
+    rig2.tick(1.0, times=5)
+    assert rig2.running() is read
+    rig2.tick(1.0, times=2)
+    assert read.state == TaskState.SHUTDOWN and "6.0 s" in read.outcome.reason
+
+
+def test_frame_log_counts_stamps_since_and_ignores_bad_ones():
+    log = FrameLog(size=3)
+    assert log.add(10.0) and log.add(11.0)
+    assert not log.add(float("nan")) and not log.add(0.0) and not log.add(-1.0)
+    assert log.count_since(10.5) == 1 and log.count_since(10.0) == 2 and log.count_since(12.0) == 0
+    for stamp in (12.0, 13.0, 14.0):
+        log.add(stamp)
+    assert log.count_since(0.0) == 3  # only the newest `size` kept

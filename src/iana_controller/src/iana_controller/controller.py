@@ -27,6 +27,9 @@ class Ports:
     say: object
     person_store: object
     sign_visited: Optional[Callable] = None  # sign_visited(ports.Pose): a ReadSign ended
+    # frames_read_since(t) -> int: text-recognition results (texts_in_image) of images taken at or after t [s];
+    # None: ReadSign waits its whole dwell time
+    frames_read_since: Optional[Callable] = None
 
 
 @dataclass(frozen=True)
@@ -34,9 +37,10 @@ class ControllerConfig:
     server_timeout: float = 5.0   # s an action goal may wait for a connected server
     name_timeout: float = 60.0    # s GetToKnow waits for a typed name
     read_signs_while_exploring: bool = True
-    sign_dwell: float = 6.0       # s ReadSign waits at a viewpoint for the sign to be read
+    sign_dwell: float = 6.0       # s ReadSign waits at most at a viewpoint for the sign to be read
     sign_radius: float = 0.5      # m viewpoints closer than this are the same one
     sign_max_reads: int = 3       # ReadSigns of one viewpoint that left the list and came back
+    sign_frames: int = 0          # ReadSign leaves after this many OCR results from the viewpoint (0: dwell only)
 
 
 # Tasks a ReadSign may interrupt (interrupt_rules agrees); it is only offered while one runs.
@@ -155,7 +159,8 @@ class Controller:
         self._signs.claim(viewpoint)  # one ReadSign per listing of a viewpoint, however it ends
         self._system.submit(ReadSignTask(viewpoint, self._ports.go_to, self._config.server_timeout,
                                          self._config.sign_dwell,
-                                         lambda: self._signs.is_listed(viewpoint), self._sign_visited), now)
+                                         lambda: self._signs.is_listed(viewpoint), self._sign_visited,
+                                         self._ports.frames_read_since, self._config.sign_frames), now)
 
     def _sign_visited(self, viewpoint):
         if self._ports.sign_visited is None:

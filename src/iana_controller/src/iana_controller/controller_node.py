@@ -12,6 +12,7 @@ from std_msgs.msg import String, UInt32
 import iana_msgs.msg as msg
 import iana_msgs.srv as srv
 from iana_controller.controller import Controller, ControllerConfig, Ports
+from iana_controller.frame_log import FrameLog
 from iana_controller.phrases import PhraseBook
 from iana_controller.ports import (
     ActionPort, GoalHandle, GoalStatus, MapLabel, PendingStore, PersonStore, Pose, StoreResult)
@@ -183,10 +184,14 @@ class ControllerNode:
                                   bool(rospy.get_param("~read_signs_while_exploring", True)),
                                   float(rospy.get_param("~sign_dwell_sec", 6.0)),
                                   float(rospy.get_param("~sign_viewpoint_radius", 0.5)),
-                                  int(rospy.get_param("~sign_max_reads", 3)))
+                                  int(rospy.get_param("~sign_max_reads", 3)),
+                                  int(rospy.get_param("~sign_read_frames", 0)))
         if not (math.isfinite(config.sign_dwell) and config.sign_dwell >= 0.0
-                and math.isfinite(config.sign_radius) and config.sign_radius > 0.0 and config.sign_max_reads >= 1):
-            raise ValueError("~sign_dwell_sec must be >= 0 s, ~sign_viewpoint_radius > 0 m and ~sign_max_reads >= 1")
+                and math.isfinite(config.sign_radius) and config.sign_radius > 0.0 and config.sign_max_reads >= 1
+                and config.sign_frames >= 0):
+            raise ValueError("~sign_dwell_sec must be >= 0 s, ~sign_viewpoint_radius > 0 m, ~sign_max_reads >= 1"
+                             " and ~sign_read_frames >= 0")
+        self._frames = FrameLog()
         phrases = PhraseBook(rospy.get_param("~language", "de"), rospy.get_param("~phrases"))
         store_timeout = float(rospy.get_param("~person_store_timeout_sec", 5.0))
 
@@ -211,7 +216,8 @@ class ControllerNode:
                               lambda g: msg.SayGoal(text=g.text, language=g.language),
                               judge_by_codes({msg.SayResult.NONE})),
             person_store=RosPersonStore("add_person", store_timeout),
-            sign_visited=lambda pose: self._visited_pub.publish(pose_to_msg(pose)))
+            sign_visited=lambda pose: self._visited_pub.publish(pose_to_msg(pose)),
+            frames_read_since=self._frames.count_since)
         self.system = TaskSystem(1.0 / rate, log=RosLog, on_change=self._publish_tasks,
                                  on_finished=lambda task: self.controller.task_finished(task))
         self.controller = Controller(self.system, ports, phrases, config, self._publish_error, log=RosLog)
@@ -237,6 +243,8 @@ class ControllerNode:
             guarded(lambda m: c.unknown_person_left(m.person_id, now())))
         sub("map_labels", msg.MapLabels, guarded(self._on_labels), queue_size=1)
         sub("iana/text_recognition/sign_viewpoints", PoseArray, guarded(self._on_sign_viewpoints), queue_size=1)
+        sub("texts_in_image", msg.TextsInImage, guarded(lambda m: self._frames.add(m.header.stamp.to_sec())),
+            queue_size=10)
 
     def _on_sign_viewpoints(self, message):
         frame = message.header.frame_id or "map"

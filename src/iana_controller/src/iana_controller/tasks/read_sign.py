@@ -1,9 +1,11 @@
 """ReadSign: a detour of an exploration to a door-sign viewpoint, so the zoom camera can read it.
 
 iana_text_recognition publishes where base_footprint should stand to see a sign that is not
-read yet; this task drives there, waits until the sign is read (its viewpoint leaves the list)
-or the dwell time is over, and reports the viewpoint as visited however it ended, so the text
-side does not ask again.
+read yet; this task drives there, waits until the sign is read (its viewpoint leaves the list),
+the text node has read a given number of frames taken there, or the dwell time (a cap) is over,
+and reports the viewpoint as visited however it ended, so the text side does not ask again.
+Counting frames rather than seconds: under load the text node reads fewer frames a second, and
+a fixed wait then left viewpoints after one frame or none (full-stack runs of issue 9).
 """
 from iana_controller.ports import GoToGoal
 from iana_controller.tasks.base import ActionStep, IanaTask
@@ -15,16 +17,21 @@ class ReadSignTask(IanaTask):
     # Not reaching a viewpoint is not the user's problem: logged, not published as an error.
     reports_failures = False
 
-    def __init__(self, viewpoint, go_to_port, server_timeout, dwell, still_unread, report_visited):
+    def __init__(self, viewpoint, go_to_port, server_timeout, dwell, still_unread, report_visited,
+                 frames_read_since=None, frames=0):
         """viewpoint: ports.Pose; dwell [s]: longest wait at the viewpoint;
         still_unread() -> bool: the viewpoint is still in the latest list;
-        report_visited(viewpoint): called once, when the task shuts down."""
+        report_visited(viewpoint): called once, when the task shuts down;
+        frames_read_since(t) -> int: OCR results of images taken at or after t [s];
+        frames: leave after that many results from the viewpoint (0 or no counter: the dwell only)."""
         super().__init__("read the door sign seen from (%.2f, %.2f)" % (viewpoint.x, viewpoint.y))
         self.viewpoint = viewpoint
         self._nav = ActionStep(go_to_port, "go_to", server_timeout)
         self._dwell = float(dwell)
         self._still_unread = still_unread
         self._report_visited = report_visited
+        self._frames_read_since = frames_read_since if int(frames) > 0 else None
+        self._frames = int(frames)
         self._dwell_since = None  # time of arrival; None while driving
 
     def _approach(self, now):
@@ -52,8 +59,16 @@ class ReadSignTask(IanaTask):
             self._dwell_since = now
         if not self._still_unread():
             self.terminate(True, "sign read")
+        elif self._frames_read_since is not None and self._frames_read() >= self._frames:
+            self.terminate(True, "sign not read in %d frames" % self._frames)
         elif now - self._dwell_since >= self._dwell:
             self.terminate(True, "sign not read within %.1f s" % self._dwell)
+
+    def _frames_read(self):
+        try:
+            return int(self._frames_read_since(self._dwell_since))
+        except Exception:  # a broken counter must not end the detour early: the dwell still caps it
+            return 0
 
     def on_interrupt(self, now):
         self._nav.cancel()
