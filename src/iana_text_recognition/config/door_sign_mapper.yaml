@@ -14,9 +14,12 @@ geometry:
   approach_distance: 1.0       # m in front of the sign: zoom-camera reading distance (thesis: 2 m at 5.7.1)
   min_approach_distance: 0.5   # m; closer would put the robot against the wall
   robot_radius: 0.2            # m; Kobuki 0.18 m + margin: the approach pose must be free this far around
+  max_edge_depth_step: 0.4     # m; rays through the room number's left/right edges must meet the wall this close to the
+                               #   centre's hit: a plate on a far wall cut by a door jamb is dropped (run 6's `5.2I`)
 fusion:
   association_radius: 0.6      # m; sightings closer to a sign are that sign (doors are >= 0.9 m apart)
   min_sightings: 2             # readings before a sign becomes labels (one misreading is not a label)
+  min_room_reads: 2            # readings of the same room number before the sign carries it (one misreading is no room)
   min_line_support: 0.5        # share of a sign's sightings a name line needs to be kept
   max_line_distance: 2.5       # m camera to sign; farther sightings vote with their room number only (lines come out as
                                #   words or garbage from 3 m on the rendered imvs_office frames, exact up to 2 m)
@@ -24,6 +27,9 @@ fusion:
   settled_line_reads: 2        # a sign's lines are settled when this many sightings within those limits read lines and
                                #   each kept line was read alike this often; until then its own viewpoint is offered again
                                #   (viewpoints/max_visits): one good view often reads a line partly or not at all
+  min_line_reads: 2            # a line read alike this often (within the limits) is kept below min_line_support: a view that
+                               #   lost a row says nothing against it (run 6: 5.2H13 read whole twice, one line alone 3x)
+  variant_similarity: 0.8      # difflib ratio; of two kept lines this alike only the more often read stays ('Kuche'/'Küche')
 odom_frame: odom               # REP 105; map -> odom is SLAM's correction, watched for loop-closure jumps
 base_frame: base_footprint     # odometry travel (odom -> base_footprint) tells how much a jump moves each sign
 correction_rate_hz: 5.0        # Hz; samples of map -> odom (slam_node publishes it at 30 Hz); 0 = never re-place signs

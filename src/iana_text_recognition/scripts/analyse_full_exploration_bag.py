@@ -90,20 +90,23 @@ def main():
 
     for title, config in (('all sightings vote (before 0c04a76)', FusionConfig(max_line_distance=1e9,
                                                                                 max_line_view_angle_deg=180.0)),
+                          ('view limits, share rule alone (before the session-7 rules)',
+                           FusionConfig(min_line_reads=0, variant_similarity=1.0)),
                           ('view limits (FusionConfig defaults)', FusionConfig())):
-        exact_total, per_sign = 0, []
+        exact_total, wrong_total, per_sign = 0, 0, []
         for room, sign in sorted(signs.items()):
             fused = DoorSignMap(config)
             for r, lines, distance, angle, t in readings:
                 if r == room:
                     fused.add(Sighting(room, lines, sign.x, sign.y, sign.height, sign.yaw, 0, 0, 0, 0.9, t, 0.0,
                                        distance, angle))
-            kept = fused.signs[0].name_lines(config.min_line_support) if fused.signs else []
+            kept = fused.lines_of(fused.signs[0]) if fused.signs else []
             exact = sum(line in kept for line in sign.lines)
             exact_total += exact
+            wrong_total += sum(line not in sign.lines for line in kept)
             per_sign.append('%s %d/%d' % (room, exact, len(sign.lines)))
-        print('%s: name lines exact %d/%d: %s' % (title, exact_total, sum(len(s.lines) for s in signs.values()),
-                                                  ', '.join(per_sign)))
+        print('%s: name lines exact %d/%d, wrong lines kept %d: %s'
+              % (title, exact_total, sum(len(s.lines) for s in signs.values()), wrong_total, ', '.join(per_sign)))
 
 
 if __name__ == '__main__':

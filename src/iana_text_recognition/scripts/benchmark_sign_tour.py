@@ -25,7 +25,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 
 from iana_text_recognition.door_sign_fusion import (KIND_ROOM_NUMBER, DoorSignMap, FusionConfig, Sighting,  # noqa: E402
                                                     find_label, group_texts)
-from iana_text_recognition.door_sign_geometry import CameraModel, GeometryConfig, GridMap, place_sign  # noqa: E402
+from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, edge_pixels,  # noqa: E402
+                                                      place_sign)
 from iana_text_recognition.lexicon import load_word_list  # noqa: E402
 from iana_text_recognition.sign_reader import ReaderConfig, build_reader  # noqa: E402
 from iana_text_recognition.sign_viewpoints import ViewpointConfig, find_viewpoints, pending  # noqa: E402
@@ -90,7 +91,7 @@ def main():
     travel = 0.0
     read_cpu = []
     while True:
-        todo = pending(doors, visited, [(s.x, s.y, s.yaw, bool(s.room_number and s.name_lines(fusion.min_line_support)))
+        todo = pending(doors, visited, [(s.x, s.y, s.yaw, bool(s.room_number and signs.lines_of(s)))
                                         for s in signs.confirmed()], view_config)
         if not todo:
             break
@@ -113,7 +114,9 @@ def main():
             for room, lines, box, confidence in group_texts(texts):
                 ray = optical_to_world(camera.ray((box[0] + box[2]) / 2.0, (box[1] + box[3]) / 2.0),
                                        believed[3], believed[4])
-                placement = place_sign(grid, believed[:3], ray, geometry)
+                edges = [optical_to_world(camera.ray(u, v), believed[3], believed[4])
+                         for u, v in edge_pixels(texts, room, box)]
+                placement = place_sign(grid, believed[:3], ray, geometry, edges)
                 if placement is None:
                     continue
                 signs.add(Sighting(room, tuple(lines), placement.x, placement.y, placement.z, placement.yaw,
@@ -133,7 +136,7 @@ def main():
         placed = label is not None and label.kind == KIND_ROOM_NUMBER
         error = math.hypot(label.x - sign.x, label.y - sign.y) if placed else float('nan')
         fused = [s for s in signs.confirmed() if s.room_number == sign.room]
-        lines = fused[0].name_lines(fusion.min_line_support) if fused else []
+        lines = signs.lines_of(fused[0]) if fused else []
         reached = False
         if placed:
             col, row = grid.to_cell(label.approach_x, label.approach_y)

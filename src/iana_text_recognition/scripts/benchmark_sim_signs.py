@@ -19,7 +19,8 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
 
 from iana_text_recognition.door_sign_fusion import group_texts  # noqa: E402
-from iana_text_recognition.door_sign_geometry import CameraModel, GeometryConfig, GridMap, place_sign  # noqa: E402
+from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, edge_pixels,  # noqa: E402
+                                                      place_sign)
 from iana_text_recognition.lexicon import load_word_list  # noqa: E402
 from iana_text_recognition.sign_reader import ReaderConfig, build_reader  # noqa: E402
 from iana_text_recognition.text_recognition_config import DEFAULT_ROOM_PATTERNS  # noqa: E402
@@ -93,7 +94,9 @@ def main():
                         continue
                     ray = optical_to_world(camera.ray((box[0] + box[2]) / 2.0, (box[1] + box[3]) / 2.0),
                                            pose[3], pose[4])
-                    placement = place_sign(grid, pose[:3], ray, geometry)
+                    edges = [optical_to_world(camera.ray(u, v), pose[3], pose[4])
+                             for u, v in edge_pixels(texts, room, box)]
+                    placement = place_sign(grid, pose[:3], ray, geometry, edges)
                     if placement is None:
                         continue
                     placed += 1

@@ -9,7 +9,7 @@ import pytest
 from iana_text_recognition import label_store
 from iana_text_recognition.door_sign_fusion import (KIND_NAME_LINE, KIND_ROOM_NUMBER, DoorSignMap, FusionConfig,
                                                     Sighting, find_label, group_texts)
-from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall,
+from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall, edge_pixels,
                                                       place_sign, quaternion_to_matrix, wall_normal)
 
 
@@ -113,7 +113,7 @@ def test_fusion_merges_nearby_sightings_and_votes_texts():
 
 
 def test_label_ids_stay_stable_as_sightings_arrive():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.add(sighting(4.0, 3.95))
     before = {(l.text, round(l.x)): l.id for l in signs.labels()}
     signs.add(sighting(7.0, 3.95, room='5.2D'))
@@ -162,7 +162,7 @@ def test_group_texts_assigns_lines_to_the_nearest_room_number():
 
 
 def test_find_label_by_room_or_name():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.add(sighting(4.0, 3.95, lines=('Institut für 4D-Technologien',)))
     labels = signs.labels()
     assert find_label(labels, '5.2c').text == '5.2C'
@@ -257,3 +257,110 @@ def test_name_lines_settle_after_enough_good_views_read_them_alike():
     assert not one.is_settled(one.signs[0])  # min_sightings 2
     one.add(near(lines))
     assert one.is_settled(one.signs[0])
+
+
+def room_behind_a_door():
+    """Corridor wall y = 4 with a far wall y = 8 behind it; a door gap x in [5.0, 6.0) in the near wall."""
+    resolution = 0.05
+    data = np.zeros((220, 260), np.int8)
+    grid = GridMap(data, resolution, -1.0, -1.0)
+    for x in np.arange(-1.0, 11.0, resolution / 2):
+        for y in (4.0, 8.0):
+            if y == 4.0 and 5.0 <= x < 6.0:
+                continue
+            col, row = grid.to_cell(x, y)
+            data[row, col] = 100
+    return grid
+
+
+def _ray(camera, target):
+    target = np.asarray(target, float)
+    return (target - camera) / np.linalg.norm(target - camera)
+
+
+def test_text_cut_by_a_door_jamb_is_not_placed_on_the_near_wall():
+    # Full-stack run 6: from inside a room the camera saw the far wall's sign through the door, cut by the jamb;
+    # the centre ray met the jamb (near wall), one edge ray went through the gap to the far wall 4 m behind.
+    grid = room_behind_a_door()
+    camera = np.array([4.6, 1.0, 0.55])
+    centre = _ray(camera, (4.98, 4.0, 1.4))             # just at the jamb
+    left, right = _ray(camera, (4.93, 4.0, 1.4)), _ray(camera, (5.03, 4.0, 1.4))  # right edge: through the gap
+    assert place_sign(grid, camera, centre, GeometryConfig()) is not None  # without the edges: the wrong place
+    assert place_sign(grid, camera, centre, GeometryConfig(), [left, right]) is None
+    # A whole plate on the near wall, seen at a slant: both edges meet the same wall.
+    centre = _ray(camera, (3.5, 4.0, 1.4))
+    left, right = _ray(camera, (3.4, 4.0, 1.4)), _ray(camera, (3.6, 4.0, 1.4))
+    placement = place_sign(grid, camera, centre, GeometryConfig(), [left, right])
+    assert placement is not None and math.hypot(placement.x - 3.5, placement.y - 4.0) < 0.1
+    # A sign on the far wall seen whole through the gap: its edges meet the far wall too.
+    camera = np.array([5.5, 3.5, 0.55])
+    centre = _ray(camera, (5.5, 8.0, 1.4))
+    left, right = _ray(camera, (5.4, 8.0, 1.4)), _ray(camera, (5.6, 8.0, 1.4))
+    placement = place_sign(grid, camera, centre, GeometryConfig(), [left, right])
+    assert placement is not None and math.hypot(placement.x - 5.5, placement.y - 8.0) < 0.1
+
+
+def test_lines_read_twice_are_kept_though_views_that_lost_rows_outnumber_them():
+    # Sign 8 (5.2H13) of full-stack run 6, its sightings within the view limits in order (bag full_run6.bag,
+    # 759-1176 s sim): two with fragments, two whole, three with the name alone, one with a misread name.
+    sightings = [('', ('Ho', 'Ins')), ('', ('Institut', 'Daniel')),
+                 ('5.2H13', ('Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Daniel Weiß')),
+                 ('5.2H13', ('Daniel Weiß',)), ('5.2H13', ('Daniel Weiß',)),
+                 ('5.2H13', ('Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Daniel Weiß')),
+                 ('5.2H13', ()), ('5.2H13', ('Institut für 4D-Technologien', 'Danie Weiß'))]
+    whole = ['Hochschule für Technik FHNW', 'Institut für 4D-Technologien', 'Daniel Weiß']
+    share_only = DoorSignMap(FusionConfig(min_line_reads=0, variant_similarity=1.0))
+    signs = DoorSignMap(FusionConfig())
+    for k, (room, lines) in enumerate(sightings):
+        for target in (share_only, signs):
+            target.add(Sighting(room, lines, 15.05, 1.2, 1.4, -math.pi / 2, 15.05, 0.2, math.pi / 2, 1.0,
+                                760.0 + k, 0.0, 1.6, 0.1))
+    assert share_only.lines_of(share_only.signs[0]) == ['Daniel Weiß']  # the run's label: 1 of 3
+    assert signs.lines_of(signs.signs[0]) == whole
+    assert signs.is_settled(signs.signs[0])
+    assert [l.text for l in signs.labels()] == ['5.2H13'] + whole
+
+
+def test_of_two_readings_of_one_line_the_more_frequent_stays():
+    signs = DoorSignMap(FusionConfig())
+    for lines in (('Hausdienst', 'Kuche'), ('Hausdienst', 'Küche'), ('Hausdienst', 'Küche')):
+        signs.add(Sighting('5.2H15', lines, 25.0, 1.2, 1.4, -math.pi / 2, 25.0, 0.2, math.pi / 2, 1.0, 0.0, 0.0, 1.5,
+                           0.0))
+    assert signs.lines_of(signs.signs[0]) == ['Hausdienst', 'Küche']
+    # Different lines that merely share words are both kept.
+    signs.add(Sighting('5.2H15', ('Hausdienst', 'Küche', 'Hausdienst Nord'), 25.0, 1.2, 1.4, -math.pi / 2, 25.0, 0.2,
+                       math.pi / 2, 1.0, 0.0, 0.0, 1.5, 0.0))
+    signs.add(Sighting('5.2H15', ('Hausdienst Nord',), 25.0, 1.2, 1.4, -math.pi / 2, 25.0, 0.2, math.pi / 2, 1.0, 0.0,
+                       0.0, 1.5, 0.0))
+    assert 'Küche' in signs.lines_of(signs.signs[0])
+
+
+def test_a_room_number_read_once_is_no_label():
+    # Run 6's sign 4 read `5.2I` and `5.2A` twice each, its other sighting only a fragment: one reading of a
+    # number, as in run 5's `5.2I4` beside 5.2H14, must not name a sign.
+    signs = DoorSignMap(FusionConfig())
+    signs.add(sighting(4.0, 3.95, room='5.2I4', lines=()))
+    signs.add(sighting(4.02, 3.95, room='', lines=('Hochschule für Technik FHNW',)))
+    sign = signs.signs[0]
+    assert sign in signs.confirmed() and sign.room_number == ''
+    assert [l.kind for l in signs.labels()] == [KIND_NAME_LINE] and not signs.is_complete(sign)
+    signs.add(sighting(4.01, 3.95, room='5.2H14', lines=()))
+    assert sign.room_number == ''                              # each number read once
+    signs.add(sighting(4.00, 3.95, room='5.2H14', lines=('Hochschule für Technik FHNW',)))
+    assert sign.room_number == '5.2H14' and signs.is_complete(sign)
+    # Stored and loaded: the counts come back; a file without them (before) trusts its votes.
+    data = signs.to_dict()
+    assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].room_number == '5.2H14'
+    del data['signs'][0]['room_counts']
+    data['signs'][0]['room_votes'] = {'5.2H14': 1.8, '5.2I4': 0.9}
+    assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].room_number == '5.2H14'
+    data['signs'][0]['room_votes'] = {'5.2I4': 0.9}
+    assert DoorSignMap.from_dict(data, FusionConfig()).signs[0].room_number == ''
+
+
+def test_edge_pixels_are_the_room_numbers_own_edges():
+    texts = [(KIND_ROOM_NUMBER, '5.2C', (100, 100, 300, 180), 1.0),
+             (KIND_NAME_LINE, 'Institut für 4D-Technologien', (90, 260, 700, 290), 0.8)]
+    room, _, box, _ = group_texts(texts)[0]
+    assert edge_pixels(texts, room, box) == ((100, 140.0), (300, 140.0))
+    assert edge_pixels(texts, '', (10, 20, 50, 40)) == ((10, 30.0), (50, 30.0))  # names only: the group's box

@@ -51,7 +51,7 @@ def test_anchor_round_trip_and_rigid_follow():
 
 
 def test_signs_follow_their_own_node_after_an_optimisation():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.update_graph(PoseGraphNodes(corridor()))
     early = signs.add(sighting(1.0, 1.2, -math.pi / 2, 102.0, '5.2A'))
     late = signs.add(sighting(4.0, 1.2, -math.pi / 2, 108.0, '5.2B'))
@@ -76,7 +76,7 @@ def test_signs_follow_their_own_node_after_an_optimisation():
 
 
 def test_a_new_sighting_re_anchors_against_the_nodes_current_pose():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     shifted = corridor(shift=(0.3, 0.0, 0.0))
     signs.update_graph(PoseGraphNodes(shifted))
     sign = signs.add(sighting(2.3, 1.2, -math.pi / 2, 104.0))
@@ -90,13 +90,13 @@ def test_a_new_sighting_re_anchors_against_the_nodes_current_pose():
 
 
 def test_a_slam_reset_drops_anchors_and_keeps_the_signs_in_place():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.update_graph(PoseGraphNodes(corridor()))
     sign = signs.add(sighting(1.0, 1.2, -math.pi / 2, 103.0))
     assert signs.update_graph(PoseGraphNodes([])) == []
     assert sign.anchor is None and (sign.x, sign.y) == pytest.approx((1.0, 1.2))
     # After the reset, id 3 is another scan (another stamp): it must not carry the sign away.
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.update_graph(PoseGraphNodes(corridor()))
     sign = signs.add(sighting(1.0, 1.2, -math.pi / 2, 103.0))
     reborn = [GraphNode(n.id, n.stamp + 500.0, n.x + 5.0, n.y, n.yaw) for n in corridor()]
@@ -105,7 +105,7 @@ def test_a_slam_reset_drops_anchors_and_keeps_the_signs_in_place():
 
 
 def test_anchored_signs_ignore_map_odom_jumps_unanchored_ones_take_them():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     loose = signs.add(sighting(1.0, 1.2, -math.pi / 2, 101.0, '5.2A'))  # before SLAM published a graph
     signs.update_graph(PoseGraphNodes(corridor()))
     anchored = signs.add(sighting(4.0, 1.2, -math.pi / 2, 108.0, '5.2B'))
@@ -116,10 +116,10 @@ def test_anchored_signs_ignore_map_odom_jumps_unanchored_ones_take_them():
 
 
 def test_stored_signs_have_no_anchor():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.update_graph(PoseGraphNodes(corridor()))
     signs.add(sighting(1.0, 1.2, -math.pi / 2, 103.0))
-    loaded = DoorSignMap.from_dict(signs.to_dict(), FusionConfig(min_sightings=1))
+    loaded = DoorSignMap.from_dict(signs.to_dict(), FusionConfig(min_sightings=1, min_room_reads=1))
     assert loaded.signs[0].anchor is None
     signs.forget_travel()
     assert signs.signs[0].anchor is None

@@ -61,7 +61,7 @@ def test_share_grows_with_travel_since_the_previous_jump():
 
 
 def test_signs_move_by_their_share_and_old_ones_stay():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     old = signs.add(sighting(1.0, 6.0, math.pi / 2, travel=2.0))
     middle = signs.add(sighting(8.0, 6.0, math.pi / 2, travel=15.0))
     new = signs.add(sighting(14.0, 8.5, -math.pi / 2, travel=20.0))
@@ -79,7 +79,7 @@ def test_signs_move_by_their_share_and_old_ones_stay():
 
 
 def test_loaded_signs_are_never_moved_by_this_runs_corrections():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     sign = signs.add(sighting(3.0, 6.0, math.pi / 2, travel=50.0))
     restored = DoorSignMap.from_dict(signs.to_dict(), signs.config)
     restored.forget_travel()
@@ -88,7 +88,7 @@ def test_loaded_signs_are_never_moved_by_this_runs_corrections():
 
 
 def test_files_without_travel_still_load():
-    signs = DoorSignMap(FusionConfig(min_sightings=1))
+    signs = DoorSignMap(FusionConfig(min_sightings=1, min_room_reads=1))
     signs.add(sighting(3.0, 6.0, math.pi / 2, travel=5.0))
     data = signs.to_dict()
     del data['signs'][0]['travel']

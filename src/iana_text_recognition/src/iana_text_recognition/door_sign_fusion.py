@@ -1,6 +1,7 @@
 """Fusing repeated sightings of door signs into one sign each, and turning signs into map labels (ROS-free)."""
 
 import dataclasses
+import difflib
 import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
@@ -37,6 +38,9 @@ class Sighting:
 class FusionConfig:
     association_radius: float = 0.6  # m; sightings closer than this to a sign are that sign (doors are >= 0.9 m apart)
     min_sightings: int = 2           # a sign becomes a label after this many readings (one misreading is not a label)
+    # Its room number needs this many readings of that very number: a sign seen twice, once as `5.2X`, must not be
+    # labelled `5.2X` (until then it is a sign without room number, and its viewpoint is offered again).
+    min_room_reads: int = 2
     min_line_support: float = 0.5    # a name line must be in this share of the sign's sightings
     # Name lines of a sighting from farther or more obliquely than this do not vote (its room number does): on
     # rendered imvs_office frames lines read exactly from <= 2 m and <= 20 deg, as words or garbage from 3 m or
@@ -48,6 +52,13 @@ class FusionConfig:
     # max_visits): one good view often reads a line partly ('Sekretariat' alone, a name as 'Bösch'), and a
     # sign passed at a slant keeps no good view at all (full-stack run 4: 5.2A 1/3, 5.2C 0/3 lines).
     settled_line_reads: int = 2
+    # A line read identically this often (within the view limits) is kept even below min_line_support: a view
+    # that reads fewer lines (detection lost a row) says nothing against the others. Full-stack run 6: 5.2H13 was
+    # read whole twice, `Daniel Weiß` alone 3 times and as fragments twice; the share rule kept only that line.
+    # 0 = the share rule alone.
+    min_line_reads: int = 2
+    # Of two kept lines this alike (difflib ratio) only the more often read is a line ('Kuche' / 'Küche').
+    variant_similarity: float = 0.8
 
 
 @dataclass
@@ -66,6 +77,8 @@ class FusedSign:
     stamp: float = 0.0
     travel: float = 0.0            # m of odometry travel at the newest sighting: how much a map correction moves it
     room_votes: Dict[str, float] = field(default_factory=dict)
+    room_counts: Dict[str, int] = field(default_factory=dict)  # readings of each room number
+    min_room_reads: int = 1        # FusionConfig.min_room_reads of the map that holds it (not stored)
     line_votes: Dict[str, float] = field(default_factory=dict)
     line_counts: Dict[str, int] = field(default_factory=dict)
     line_order: Dict[str, float] = field(default_factory=dict)  # mean index on the sign: keeps the top-down order
@@ -85,24 +98,36 @@ class FusedSign:
 
     @property
     def room_number(self) -> str:
-        if not self.room_votes:
+        """The best-voted room number among those read at least min_room_reads times; '' if none is."""
+        rooms = sorted(r for r in self.room_votes if self.room_counts.get(r, 0) >= self.min_room_reads)
+        if not rooms:
             return ''
-        return max(sorted(self.room_votes), key=lambda r: self.room_votes[r])
+        return max(rooms, key=lambda r: self.room_votes[r])
 
-    def name_lines(self, min_support: float) -> List[str]:
-        """Lines read in at least `min_support` of the sightings that read lines at all.
+    def name_lines(self, min_support: float, min_reads: int = 0, variant_similarity: float = 1.0) -> List[str]:
+        """Lines read in at least `min_support` of the sightings that read lines at all, or at least `min_reads`
+        times (0: no such rule).
 
         A sighting from afar or at a slant often reads only the big room number: it says nothing against the
         lines. A kept line that is part of a longer kept line ('Dr.' of 'Prof. Dr. Anna Müller', a row read
-        before it was joined) is a fragment of it, not a line of its own."""
-        kept = [line for line, count in self.line_counts.items() if count >= min_support * self.line_sightings]
+        before it was joined) is a fragment of it, not a line of its own. Of kept lines at least
+        `variant_similarity` alike (< 1.0 to use) only the most often read stays: two readings of one line."""
+        kept = [line for line, count in self.line_counts.items()
+                if count >= min_support * self.line_sightings or (min_reads > 0 and count >= min_reads)]
         whole = [line for line in kept if not any(line != other and line in other for other in kept)]
+        if variant_similarity < 1.0:
+            rank = {line: (self.line_counts[line], self.line_votes.get(line, 0.0), line) for line in whole}
+            whole = [line for line in whole
+                     if not any(other != line and rank[other] > rank[line] and
+                                difflib.SequenceMatcher(None, line, other).ratio() >= variant_similarity
+                                for other in whole)]
         return sorted(whole, key=lambda line: (self.line_order[line], line))
 
-    def lines_settled(self, min_support: float, reads: int) -> bool:
+    def lines_settled(self, min_support: float, reads: int, min_reads: int = 0,
+                      variant_similarity: float = 1.0) -> bool:
         """The name lines will not change with more good views: `reads` sightings (within the view limits)
         read lines, and every kept line was read identically at least `reads` times."""
-        lines = self.name_lines(min_support)
+        lines = self.name_lines(min_support, min_reads, variant_similarity)
         return bool(lines) and self.line_sightings >= reads and all(self.line_counts[l] >= reads for l in lines)
 
     def add(self, s: Sighting) -> None:
@@ -122,6 +147,7 @@ class FusedSign:
         self.travel = max(self.travel, s.travel)
         if s.room_number:
             self.room_votes[s.room_number] = self.room_votes.get(s.room_number, 0.0) + w
+            self.room_counts[s.room_number] = self.room_counts.get(s.room_number, 0) + 1
         for index, line in enumerate(s.name_lines):
             count = self.line_counts.get(line, 0)
             self.line_order[line] = (self.line_order.get(line, 0.0) * count + index) / (count + 1)
@@ -160,7 +186,7 @@ class DoorSignMap:
             if distance <= best_distance:
                 best, best_distance = sign, distance
         if best is None:
-            best = FusedSign(id=self._next_id)
+            best = FusedSign(id=self._next_id, min_room_reads=self.config.min_room_reads)
             self._next_id += 1
             self.signs.append(best)
         if sighting.name_lines and (sighting.view_distance > self.config.max_line_distance or
@@ -218,14 +244,20 @@ class DoorSignMap:
     def confirmed(self) -> List[FusedSign]:
         return [s for s in self.signs if s.sightings >= self.config.min_sightings]
 
+    def lines_of(self, sign: FusedSign) -> List[str]:
+        """The sign's name lines by this map's rules (FusionConfig)."""
+        return sign.name_lines(self.config.min_line_support, self.config.min_line_reads,
+                               self.config.variant_similarity)
+
     def is_complete(self, sign: FusedSign) -> bool:
         """Room number and some name line: enough to drop the other viewpoints of its door."""
-        return bool(sign.room_number and sign.name_lines(self.config.min_line_support))
+        return bool(sign.room_number and self.lines_of(sign))
 
     def is_settled(self, sign: FusedSign) -> bool:
         """Confirmed, with a room number and settled name lines: its own viewpoint need not be visited again."""
         return (sign.sightings >= self.config.min_sightings and bool(sign.room_number) and
-                sign.lines_settled(self.config.min_line_support, self.config.settled_line_reads))
+                sign.lines_settled(self.config.min_line_support, self.config.settled_line_reads,
+                                   self.config.min_line_reads, self.config.variant_similarity))
 
     def labels(self) -> List[Label]:
         labels = []
@@ -233,7 +265,7 @@ class DoorSignMap:
             texts = []
             if sign.room_number:
                 texts.append((0, KIND_ROOM_NUMBER, sign.room_number))
-            for index, line in enumerate(sign.name_lines(self.config.min_line_support), 1):
+            for index, line in enumerate(self.lines_of(sign), 1):
                 texts.append((index, KIND_NAME_LINE, line))
             for index, kind, text in texts[:LABELS_PER_SIGN]:
                 labels.append(Label(sign.id * LABELS_PER_SIGN + index, kind, text, sign.x, sign.y, sign.z, sign.yaw,
@@ -251,6 +283,7 @@ class DoorSignMap:
         result = cls(config)
         for entry in data['signs']:
             sign = _sign_from_dict(entry)
+            sign.min_room_reads = config.min_room_reads
             result.signs.append(sign)
         ids = [s.id for s in result.signs]
         if len(set(ids)) != len(ids) or any(i <= 0 for i in ids):
@@ -265,7 +298,7 @@ _OPTIONAL_FLOATS = {'travel': 0.0}  # files written before map corrections exist
 
 def _sign_to_dict(sign: FusedSign) -> dict:
     data = {name: getattr(sign, name) for name in _FLOATS}
-    data.update(id=sign.id, sightings=sign.sightings, line_sightings=sign.line_sightings, room_votes=sign.room_votes, line_votes=sign.line_votes,
+    data.update(id=sign.id, sightings=sign.sightings, line_sightings=sign.line_sightings, room_votes=sign.room_votes, room_counts=sign.room_counts, line_votes=sign.line_votes,
                 line_counts=sign.line_counts, line_order=sign.line_order)
     return data
 
@@ -280,6 +313,10 @@ def _sign_from_dict(data: dict) -> FusedSign:
             raise ValueError('non-finite %s in sign %d' % (name, sign.id))
         setattr(sign, name, value)
     sign.room_votes = {str(k): float(v) for k, v in data['room_votes'].items()}
+    # Files written before room_counts existed: a vote is a sum of confidences <= 1 each, so it took at least
+    # ceil(vote) readings.
+    sign.room_counts = {str(k): int(v) for k, v in data.get('room_counts', {}).items()} if 'room_counts' in data else \
+        {room: max(1, math.ceil(vote - 1e-9)) for room, vote in sign.room_votes.items()}
     sign.line_votes = {str(k): float(v) for k, v in data['line_votes'].items()}
     sign.line_counts = {str(k): int(v) for k, v in data['line_counts'].items()}
     sign.line_order = {str(k): float(v) for k, v in data['line_order'].items()}

@@ -70,6 +70,11 @@ class GeometryConfig:
     approach_distance: float = 1.0     # m in front of the sign (zoom-camera reading distance)
     min_approach_distance: float = 0.5  # m; closer would put the robot against the wall
     robot_radius: float = 0.2          # m; the approach position must be this far from any wall cell
+    # The rays through the text's left and right edges must meet the same wall within this floor distance of the
+    # centre ray's hit. A sign on a far wall seen through a door gap is cut by the jamb: its centre ray then meets
+    # the near wall (the map's jamb is a cell or two wide), its other edge the far wall (full-stack run 6: 5.2H10's
+    # cut plate read `5.2I` from inside room 5.2A and placed on 5.2A's wall, outvoting 5.2A's own reading).
+    max_edge_depth_step: float = 0.4   # m; a whole plate at 60 deg off its normal spans ~0.15 m in depth
 
 
 @dataclass(frozen=True)
@@ -153,9 +158,25 @@ def _free_around(grid: GridMap, x: float, y: float, radius: float, config: Geome
     return True
 
 
+def edge_pixels(texts, room: str, box) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+    """Pixels (u, v) of the left and right edge of a group's room number at its middle height (of the group's
+    box when it has no room number): the rays place_sign checks. texts: (kind, text, box, confidence) as for
+    door_sign_fusion.group_texts; the room number's own box, as the group's may span a neighbour's lines."""
+    for kind, text, text_box, _ in texts:
+        if room and kind == 0 and text == room:  # iana_msgs/TextInImage KIND_ROOM_NUMBER
+            box = text_box
+            break
+    middle = (box[1] + box[3]) / 2.0
+    return (box[0], middle), (box[2], middle)
+
+
 def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequence[float],
-               config: GeometryConfig) -> Optional[SignPlacement]:
-    """Sign pose and approach pose from the camera position and the sign's ray, both in the map frame."""
+               config: GeometryConfig, edge_rays: Sequence[Sequence[float]] = ()) -> Optional[SignPlacement]:
+    """Sign pose and approach pose from the camera position and the sign's ray, both in the map frame.
+
+    edge_rays: rays (map frame) through the text's left and right edges; None if any of them meets no wall or
+    one farther or nearer than config.max_edge_depth_step from the centre's hit (the text is cut by an
+    occluding edge, or the centre ray missed the sign's wall)."""
     px, py, pz = camera_position
     rx, ry, rz = ray_map
     horizontal = math.hypot(rx, ry)
@@ -165,6 +186,10 @@ def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequenc
     if hit is None:
         return None
     x, y, distance = hit
+    for edge in edge_rays:
+        edge_hit = cast_to_wall(grid, (px, py), (edge[0], edge[1]), config)
+        if edge_hit is None or abs(edge_hit[2] - distance) > config.max_edge_depth_step:
+            return None
     z = pz + distance * rz / horizontal
     if not config.min_sign_height <= z <= config.max_sign_height:
         return None

@@ -20,7 +20,7 @@ from iana_msgs.msg import DoorSign, MapLabel, MapLabels, PoseGraphNodes, TextsIn
 
 from . import label_store
 from .door_sign_fusion import DoorSignMap, FusionConfig, Sighting, group_texts
-from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, place_sign, quaternion_to_matrix,
+from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, edge_pixels, place_sign, quaternion_to_matrix,
                                  view_angle, yaw_to_quaternion)
 from .graph_anchoring import GraphNode, PoseGraphNodes as GraphNodes
 from .map_correction import CorrectionConfig, CorrectionTracker
@@ -236,8 +236,9 @@ class DoorSignMapperNode:
             self.camera = CameraModel(k[0], k[4], k[2], k[5], tuple(message.D))
 
     def on_texts(self, message):
-        groups = group_texts([(t.kind, t.text, (t.x_min, t.y_min, t.x_max, t.y_max), t.confidence)
-                              for t in message.texts if t.confidence >= self.min_confidence])
+        texts = [(t.kind, t.text, (t.x_min, t.y_min, t.x_max, t.y_max), t.confidence)
+                 for t in message.texts if t.confidence >= self.min_confidence]
+        groups = group_texts(texts)
         if not groups:
             return
         with self.lock:
@@ -258,9 +259,11 @@ class DoorSignMapperNode:
         changed = []
         for room, lines, box, confidence in groups:
             ray = rotation @ camera.ray((box[0] + box[2]) / 2.0, (box[1] + box[3]) / 2.0)
-            placement = place_sign(grid, position, ray, self.geometry)
+            edges = [rotation @ camera.ray(u, v) for u, v in edge_pixels(texts, room, box)]
+            placement = place_sign(grid, position, ray, self.geometry, edges)
             if placement is None:
-                rospy.logdebug('door_sign_mapper: %r: no wall along the ray', room or lines)
+                rospy.logdebug('door_sign_mapper: %r: no wall along the ray, or the text is cut by an edge',
+                               room or lines)
                 continue
             with self.lock:
                 sighting = Sighting(room, tuple(lines), placement.x, placement.y, placement.z, placement.yaw,
@@ -291,7 +294,7 @@ class DoorSignMapperNode:
         message.id = sign.id
         message.pose = _pose(sign.x, sign.y, sign.z, sign.yaw)
         message.room_number = sign.room_number
-        message.name_lines = sign.name_lines(self.fusion.min_line_support)
+        message.name_lines = self.signs.lines_of(sign)
         message.sightings = sign.sightings
         message.confidence = float(min(1.0, sign.confidence))
         return message
