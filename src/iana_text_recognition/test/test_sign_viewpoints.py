@@ -176,3 +176,23 @@ def test_a_complete_but_unsettled_sign_keeps_its_own_viewpoint_and_drops_the_oth
     assert v not in pending(found, visits, complete, config, 155.0, [sign])
     assert v in pending(found, visits, complete, config, 160.0, [sign])
     assert v not in pending(found, visits + [(v.x, v.y, 200.0)], complete, config, 300.0, [sign])
+
+
+def test_a_door_whose_corridor_side_was_visited_gets_no_room_side_viewpoints():
+    grid, _ = office()
+    config = ViewpointConfig()
+    both = find_viewpoints(grid, ViewpointConfig(both_sides=True))
+    corridor = find_viewpoints(grid, config)
+    room = [v for v in both if v not in corridor]
+    assert len(corridor) == 4 and len(room) == 4 and all(v.y < 0.0 or v.y > 2.5 for v in room)
+    south_room = [v for v in room if v.y < 0.0]
+    # The south door's corridor viewpoints were visited: its room side (the side find_viewpoints may pick once
+    # the room is explored) is not offered; the north door's room side is.
+    visited = [(v.x, v.y, 0.0) for v in corridor if v.yaw < 0.0]  # facing the south wall
+    left = pending(room, visited, [], config, now=100.0)
+    assert len(south_room) == 2 and not any(v in left for v in south_room)
+    assert sorted(left, key=lambda v: v.x) == sorted([v for v in room if v.y > 2.5], key=lambda v: v.x)
+    # The corridor viewpoints of the north door (across the corridor, not behind its wall) stay.
+    assert all(v in pending(corridor, visited, [], config, now=100.0) for v in corridor if v.yaw > 0.0)
+    # both_sides: signs on both faces, both are read.
+    assert len(pending(room, visited, [], ViewpointConfig(both_sides=True), now=100.0)) == 4

@@ -235,6 +235,14 @@ def _to_map(grid: GridMap, aligned: _Aligned, x, y, fx, fy, tx, ty, dx, dy) -> V
     return Viewpoint(vx, vy, math.atan2(ay - vy, ax - vx), target[0], target[1], door[0], door[1])
 
 
+def _other_face(v: Viewpoint, facing: Tuple[float, float], p: Sequence[float], reach: float, behind: float) -> bool:
+    """The visited pose p stands on the far side of v's wall (seen from v), at v's door."""
+    dx, dy = p[0] - v.target_x, p[1] - v.target_y
+    depth = dx * facing[0] + dy * facing[1]  # > 0: beyond the wall face v looks at
+    along = abs((p[0] - v.door_x) * -facing[1] + (p[1] - v.door_y) * facing[0])
+    return 0.05 < depth <= behind and along < reach
+
+
 def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]],
             signs: Sequence[Tuple[float, float, float, bool]],
             config: ViewpointConfig = ViewpointConfig(), now: float = 0.0,
@@ -252,11 +260,19 @@ def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]
     viewpoint, those aiming within `done_radius` of it or at its door (a door face carries one sign), except
     the viewpoint aiming at that very sign while it is unfinished: its lines are read in front of it, not from
     the next jamb. An incomplete sign (say, the room number read at a slant from the neighbouring viewpoint)
-    drops nothing, so the viewpoint in front of it is still visited and the name lines are read there."""
+    drops nothing, so the viewpoint in front of it is still visited and the name lines are read there.
+    Unless config.both_sides: viewpoints of a door whose other face had a visit (a visited pose behind the wall,
+    within a door's reach along it). The corridor side is the side with the longer free run along the wall;
+    once a room is explored that is sometimes the room, and the robot then went into it to look at a face
+    without a sign (full-stack run 6: 5 room-side detours of ~20 s after the corridor side's visits, one of
+    which saw a far plate through the door and read it as `5.2I`)."""
     reach = config.door_max_width / 2.0 + config.sign_offset + config.done_radius
+    behind = config.max_wall_thickness + config.max_reading_distance + config.done_radius
     kept = []
     for v in viewpoints:
         facing = (math.cos(v.yaw), math.sin(v.yaw))
+        if not config.both_sides and any(_other_face(v, facing, p, reach, behind) for p in visited):
+            continue
 
         def faces(yaw):
             return math.cos(yaw) * facing[0] + math.sin(yaw) * facing[1] < 0.0
