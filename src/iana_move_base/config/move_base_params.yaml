@@ -34,6 +34,10 @@ moving_obstacles:
   # [s] ... unless the scan cannot see where it should be (the 40 deg dead angle behind the robot, occlusion):
   # then it is predicted on this long. A person overtaking the robot walks into the dead angle.
   max_coast: 2.0
+  # [s] ... and this long while no echo at all lies in its direction (the dead angle; a nearer echo, i.e. an
+  # occlusion, keeps max_coast). A walker faster than the robot, in its lane behind it, stays in the dead angle
+  # until he catches up: imvs_office (session 7) 7.7 s, forgotten after 2 s, walked into the robot's back.
+  max_coast_blind: 6.0
   min_radius: 0.2            # [m] a person seen from one side shows only part of the body
   # [m] an echo this close to a wall or object of the map (the local costmap's map prior) is "on the map"; a
   # cluster with map_fraction of its echoes on the map is never a mover. Seen from a moving robot a door jamb or
@@ -52,6 +56,11 @@ bumper:
   # not marked: a person's touch would otherwise close a door or corridor to later goals for keep_time (120 s).
   # The mover's centroid is its visible arc, within its radius of the contact; the side marks are 7 cm off the middle.
   mover_margin: 0.15
+  # [m] a contact point with a laser echo this close is not marked either: the bumper layer is for what the lidar
+  # cannot see (glass, objects below its plane), and what it sees the obstacle layer has. A person stepping off from
+  # a pause is no tracked mover yet; her press on the driving robot left a 120 s mark in front of it that blocked
+  # every way out of a walker's lane (imvs_office, session 7). 0 disables the check.
+  echo_margin: 0.1
   # [s] a press is marked only while the robot drives forward (odometry > 0.02 m/s, or a forward command within
   # this long: the simulator and the Kobuki stop the wheels at contact). Static things cannot press the front
   # bumpers of a round robot that stands, turns or backs off; a person walking into it can.

@@ -141,8 +141,10 @@ void MovingObstacleTracker::Update(double stamp, const Point2& sensor, const std
     const Observation& last = tr.obs.back();
     const double age = stamp - last.t;
     bool keep = age <= config_.max_missing;
-    if (!keep && age <= config_.max_coast && IsMover(tr)) {
-      keep = !SeenThrough(sensor, points, last.x + tr.vx * age, last.y + tr.vy * age, tr.radius);
+    if (!keep && age <= std::max(config_.max_coast, config_.max_coast_blind) && IsMover(tr)) {
+      bool blind = false;
+      keep = !SeenThrough(sensor, points, last.x + tr.vx * age, last.y + tr.vy * age, tr.radius, &blind) &&
+             age <= (blind ? config_.max_coast_blind : config_.max_coast);
     }
     if (keep) kept.push_back(std::move(tr));
   }
@@ -163,17 +165,21 @@ bool MovingObstacleTracker::IsMover(const Track& tr) const {
 }
 
 bool MovingObstacleTracker::SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y,
-                                        double radius) {
+                                        double radius, bool* blind) {
+  if (blind != nullptr) *blind = false;
   const double dist = std::hypot(x - sensor.x, y - sensor.y);
   if (dist <= radius) return false;  // the sensor is inside the predicted disc: no beam can pass it
   const double bearing = std::atan2(y - sensor.y, x - sensor.x);
   const double half_width = std::asin(radius / dist);
+  bool any_echo = false;
   for (const Point2& p : points) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     const double a = std::atan2(p.y - sensor.y, p.x - sensor.x) - bearing;
     if (std::fabs(std::atan2(std::sin(a), std::cos(a))) > half_width) continue;
+    any_echo = true;
     if (std::hypot(p.x - sensor.x, p.y - sensor.y) > dist + radius) return true;
   }
+  if (blind != nullptr) *blind = !any_echo;
   return false;
 }
 
@@ -200,6 +206,21 @@ std::vector<Point2> ContactsNotOnMovers(const std::vector<Point2>& points, const
       }
     }
     if (!explained) kept.push_back(p);
+  }
+  return kept;
+}
+
+std::vector<Point2> ContactsNotSeen(const std::vector<Point2>& points, const std::vector<Point2>& echoes, double margin) {
+  std::vector<Point2> kept;
+  for (const Point2& p : points) {
+    bool seen = false;
+    for (const Point2& e : echoes) {
+      if (std::isfinite(e.x) && std::isfinite(e.y) && std::hypot(p.x - e.x, p.y - e.y) <= margin) {
+        seen = true;
+        break;
+      }
+    }
+    if (!seen) kept.push_back(p);
   }
   return kept;
 }

@@ -142,14 +142,14 @@ TEST(MovingObstacleTracker, ATrackNotSeenForLongIsDropped) {
   MovingObstacleTracker tracker;
   for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{2.0 + 0.1 * k, 0.0, 0.22}}, {}));
   EXPECT_EQ(tracker.Movers().size(), 1u);
-  // Nothing in sight for longer than max_coast (an empty scan cannot contradict a prediction, so max_missing
+  // Nothing in sight for longer than max_coast_blind (an empty scan cannot contradict a prediction, so max_missing
   // alone does not drop it: AMoverTheScanSeesThroughIsNotCoasted).
-  tracker.Update(3.0, {0.0, 0.0}, Scan({0.0, 0.0}, {}, {}));
+  tracker.Update(4 / 7.0 + 6.1, {0.0, 0.0}, Scan({0.0, 0.0}, {}, {}));  // and than max_coast_blind
   EXPECT_TRUE(tracker.Movers().empty());
   EXPECT_EQ(tracker.track_count(), 0u);
 }
 
-TEST(MovingObstacleTracker, AMoverInTheDeadAngleIsPredictedOnUntilMaxCoast) {
+TEST(MovingObstacleTracker, AMoverInTheDeadAngleIsPredictedOnUntilMaxCoastBlind) {
   MovingObstacleTracker tracker;
   for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{-2.0 + 0.9 * k / 7.0, 0.0, 0.22}}, {}));
   ASSERT_EQ(tracker.Movers().size(), 1u);
@@ -160,7 +160,23 @@ TEST(MovingObstacleTracker, AMoverInTheDeadAngleIsPredictedOnUntilMaxCoast) {
   const std::vector<MovingObstacle> coasted = tracker.Movers();
   ASSERT_EQ(coasted.size(), 1u);
   EXPECT_NEAR(coasted[0].x, -2.0 + 0.9 * 1.5, 0.25);  // predicted on at its velocity
-  tracker.Update(4 / 7.0 + 2.1, {0.0, 0.0}, blind);  // longer than max_coast (2 s) unseen
+  // No echo at all in his direction: predicted on beyond max_coast (2 s), up to max_coast_blind (6 s).
+  tracker.Update(4 / 7.0 + 2.1, {0.0, 0.0}, blind);
+  EXPECT_EQ(tracker.Movers().size(), 1u);
+  tracker.Update(4 / 7.0 + 6.1, {0.0, 0.0}, blind);
+  EXPECT_TRUE(tracker.Movers().empty());
+}
+
+TEST(MovingObstacleTracker, AnOccludedMoverIsPredictedOnlyUntilMaxCoast) {
+  MovingObstacleTracker tracker;
+  for (int k = 0; k < 5; ++k) tracker.Update(k / 7.0, {0.0, 0.0}, Scan({0.0, 0.0}, {{-1.0 - 0.9 * k / 7.0, 0.0, 0.22}}, {}));
+  ASSERT_EQ(tracker.Movers().size(), 1u);
+  // He walks on (west, away) behind a wall at x = -0.8 (longer than a trackable cluster): a nearer echo in his
+  // direction, which could hide him but also anything else, so the prediction ends after max_coast.
+  const std::vector<Segment> wall = {{-0.8, -1.5, -0.8, 1.5}};
+  tracker.Update(1.5, {0.0, 0.0}, Scan({0.0, 0.0}, {}, wall));
+  EXPECT_EQ(tracker.Movers().size(), 1u);
+  tracker.Update(4 / 7.0 + 2.1, {0.0, 0.0}, Scan({0.0, 0.0}, {}, wall));
   EXPECT_TRUE(tracker.Movers().empty());
 }
 
@@ -435,6 +451,108 @@ TEST(MovingObstacleTracker, AtItsGoalTheRobotStepsOutOfAFasterWalkersLaneInstead
   }
 }
 
+// imvs_office session 6, goal 29: the robot crossed the 2.5 m corridor northwards at 0.175 m/s after two yields and
+// was walked into from the side by a person walking its lane at 0.9 m/s. Closed loop: the robot starts at the
+// corridor's south side facing north, its goal 1.6 m across at the north side; a walker comes along the corridor
+// from x0 at 0.9 m/s on lane y_lane and does not give way. Returns the smallest robot-walker gap [m] (the robot
+// standing or moving) and whether the robot got to its goal.
+struct CrossingRun {
+  double min_gap = std::numeric_limits<double>::infinity();
+  bool arrived = false;
+};
+
+CrossingRun RunCrossing(const DwaConfig& config, double x0, double y_lane, double vx) {
+  const double kRobot = 0.18, kPerson = 0.22;
+  const GridGeometry g = Grid5cm(-2.0, -1.5, 80, 60);
+  const std::vector<Segment> walls = {{-9.0, 1.25, 9.0, 1.25}, {-9.0, -1.25, 9.0, -1.25}};
+  std::vector<Point2> plan;
+  for (int i = 0; i <= 16; ++i) plan.push_back({0.0, -0.8 + 0.1 * i});
+  DwaPlanner dwa(config);
+  MovingObstacleTracker tracker;
+  Pose2 robot{0.0, -0.8, M_PI / 2};
+  Velocity vel;
+  CrossingRun run;
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.1 * k;
+    const Circle person{x0 + vx * t, y_lane, kPerson};
+    const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
+    const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
+    if (r.goal_reached) run.arrived = true;
+    vel = r.ok ? r.cmd : Velocity();
+    for (int s = 0; s < 10; ++s) {
+      const double dt = 0.01, tt = t + s * dt;
+      const Pose2 next = Step(robot, vel, dt);
+      const double gap_next = std::hypot(next.x - (x0 + vx * tt), next.y - y_lane) - kRobot - kPerson;
+      if (gap_next >= 0.0) robot = next;  // the simulator stops a robot at contact; the walker walks on
+      run.min_gap = std::min(run.min_gap, std::hypot(robot.x - (x0 + vx * tt), robot.y - y_lane) - kRobot - kPerson);
+    }
+  }
+  return run;
+}
+
+TEST(MovingObstacleTracker, CrossingACorridorTheRobotKeepsOutOfAWalkersLane) {
+  int contacts = 0, arrived = 0, runs = 0;
+  for (double y_lane : {0.0, 0.35, -0.35}) {
+    for (double x0 : {-4.0, -3.5, -3.0, -2.5, -2.0, 2.0, 2.5, 3.0, 3.5, 4.0}) {
+      const CrossingRun run = RunCrossing(DwaConfig(), x0, y_lane, x0 < 0.0 ? 0.9 : -0.9);
+      ++runs;
+      contacts += run.min_gap < 0.01;
+      arrived += run.arrived;
+    }
+  }
+  EXPECT_EQ(contacts, 0);
+  EXPECT_EQ(arrived, runs);  // and it does get across
+}
+
+// imvs_office session 7 (rtf 1.0 run, goal 4): the robot drove west along the corridor in the lane of a 0.9 m/s
+// walker behind it, to a goal in that lane; he stayed in the lidar's 40 deg dead angle for 7.7 s, was forgotten
+// after max_coast (2 s) and walked into its back. Closed loop: the robot drives east at 0.5 m/s along his lane in a
+// 2.5 m corridor to its goal 6 m away on that lane; he walks 4.5 m behind at 0.9 m/s and is seen only for the first
+// 0.9 s (the robot was turning), then hides in the dead angle. Returns the smallest gap [m].
+double RunOvertakenInTheDeadAngle(const MovingObstacleConfig& tracking, double person_y) {
+  const double kRobot = 0.18, kPerson = 0.22, kVx = 0.9, kX0 = -4.5, kDead = 20.0 * M_PI / 180.0;
+  const GridGeometry g = Grid5cm(-6.0, -1.5, 300, 60);
+  const std::vector<Segment> walls = {{-9.0, 1.25, 12.0, 1.25}, {-9.0, -1.25, 12.0, -1.25}};
+  std::vector<Point2> plan;
+  for (int i = 0; i <= 60; ++i) plan.push_back({0.1 * i, person_y});
+  DwaPlanner dwa{DwaConfig()};
+  MovingObstacleTracker tracker(tracking);
+  Pose2 robot{0.0, person_y, 0.0};
+  Velocity vel{0.5, 0.0};
+  double min_gap = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 250; ++k) {
+    const double t = 0.1 * k;
+    const Circle person{kX0 + kVx * t, person_y, kPerson};
+    std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
+    for (int i = 0; i < 360 && t >= 0.9; ++i) {  // the mount column behind the lidar
+      const double a = -M_PI + i * M_PI / 180.0 - robot.yaw - M_PI;
+      if (std::fabs(std::atan2(std::sin(a), std::cos(a))) < kDead) scan[i] = {std::nan(""), std::nan("")};
+    }
+    const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
+    vel = r.ok ? r.cmd : Velocity();
+    for (int s = 0; s < 10; ++s) {
+      const double dt = 0.01, tt = t + s * dt;
+      const Pose2 next = Step(robot, vel, dt);
+      const double gap_next = std::hypot(next.x - (kX0 + kVx * tt), next.y - person_y) - kRobot - kPerson;
+      if (gap_next >= 0.0) robot = next;
+      min_gap = std::min(min_gap, std::hypot(robot.x - (kX0 + kVx * tt), robot.y - person_y) - kRobot - kPerson);
+    }
+    if (kX0 + kVx * t > robot.x + 3.0) break;  // he has passed
+  }
+  return min_gap;
+}
+
+TEST(MovingObstacleTracker, AFasterWalkerInTheDeadAngleIsPredictedUntilHeCatchesUp) {
+  MovingObstacleConfig forgetful;
+  forgetful.max_coast_blind = forgetful.max_coast;  // before session 7: forgotten 2 s after he was last seen
+  int contacts_forgetful = 0;
+  for (double person_y : {0.0, 0.3, -0.3}) {
+    EXPECT_GT(RunOvertakenInTheDeadAngle(MovingObstacleConfig(), person_y), 0.01) << "person at y " << person_y;
+    contacts_forgetful += RunOvertakenInTheDeadAngle(forgetful, person_y) < 0.01;
+  }
+  EXPECT_GT(contacts_forgetful, 0);
+}
+
 TEST(MovingObstacleTracker, ABumperContactWhereAMoverIsIsNotAnObstacle) {
   // The robot at the origin facing east; its centre bumper's three marks 0.21 m out, at 0 and +-20 deg.
   std::vector<Point2> marks;
@@ -447,6 +565,24 @@ TEST(MovingObstacleTracker, ABumperContactWhereAMoverIsIsNotAnObstacle) {
   EXPECT_EQ(ContactsNotOnMovers(marks, {{0.2, 1.0, 0.9, 0.0, 0.22}}, 0.15).size(), 3u);
   // A person grazing the left edge explains the left mark only.
   const std::vector<Point2> kept = ContactsNotOnMovers(marks, {{0.2, 0.27, 0.0, 0.9, 0.22}}, 0.0);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_LT(kept[0].y, 0.0);
+  EXPECT_NEAR(kept[1].y, 0.0, 1e-9);
+}
+
+TEST(MovingObstacleTracker, ABumperContactTheLidarSeesIsNotMarked) {
+  // The robot at the origin facing east; its centre bumper's three marks 0.21 m out, at 0 and +-20 deg.
+  std::vector<Point2> marks;
+  for (double a : {-M_PI / 9.0, 0.0, M_PI / 9.0}) marks.push_back({0.21 * std::cos(a), 0.21 * std::sin(a)});
+  // A person who had paused and stepped off into the robot (no tracked mover yet): her front touches the body.
+  const std::vector<Point2> person = Scan({0.0, 0.0}, {{0.41, 0.0, 0.22}}, {});
+  EXPECT_TRUE(ContactsNotSeen(marks, person, 0.1).empty());
+  // Glass (no echo), or a wall 0.3 m beyond the low box the bumper felt: every mark stays.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ContactsNotSeen(marks, std::vector<Point2>(360, Point2{nan, nan}), 0.1).size(), 3u);
+  EXPECT_EQ(ContactsNotSeen(marks, Scan({0.0, 0.0}, {}, {{0.5, -2.0, 0.5, 2.0}}), 0.1).size(), 3u);
+  // A person grazing the left side only: the right and middle marks stay.
+  const std::vector<Point2> kept = ContactsNotSeen(marks, Scan({0.0, 0.0}, {{0.2, 0.38, 0.22}}, {}), 0.1);
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_LT(kept[0].y, 0.0);
   EXPECT_NEAR(kept[1].y, 0.0, 1e-9);

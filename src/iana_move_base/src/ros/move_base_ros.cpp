@@ -130,6 +130,11 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     mp.param("min_speed", mc.min_speed, mc.min_speed);
     mp.param("max_missing", mc.max_missing, mc.max_missing);
     mp.param("max_coast", mc.max_coast, mc.max_coast);
+    mp.param("max_coast_blind", mc.max_coast_blind, mc.max_coast_blind);
+    if (!(mc.max_coast_blind >= 0.0) || mc.max_coast_blind > 30.0) {
+      ROS_ERROR("moving_obstacles/max_coast_blind %.3f s must be in [0, 30]; using 6", mc.max_coast_blind);
+      mc.max_coast_blind = 6.0;
+    }
     mp.param("min_radius", mc.min_radius, mc.min_radius);
     mp.param("map_gate", mover_map_gate_, mover_map_gate_);
     mp.param("map_fraction", mc.map_fraction, mc.map_fraction);
@@ -153,6 +158,11 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   if (!(bumper_forward_window_ >= 0.0) || bumper_forward_window_ > 5.0) {
     ROS_ERROR("bumper/forward_window %.3f s must be in [0, 5]; using 0.5", bumper_forward_window_);
     bumper_forward_window_ = 0.5;
+  }
+  pnh.param("bumper/echo_margin", bumper_echo_margin_, bumper_echo_margin_);
+  if (!(bumper_echo_margin_ >= 0.0) || bumper_echo_margin_ > 0.3) {
+    ROS_ERROR("bumper/echo_margin %.3f m must be in [0, 0.3]; using 0.1", bumper_echo_margin_);
+    bumper_echo_margin_ = 0.1;
   }
   pnh.param("bumper/mover_margin", bumper_mover_margin_, bumper_mover_margin_);
   if (!(bumper_mover_margin_ >= 0.0) || bumper_mover_margin_ > 0.5) {
@@ -339,38 +349,47 @@ void MoveBaseRos::OnBumper(const iana_msgs::BumperEvent::ConstPtr& event) {
              "not marked", name);
     return;
   }
-  if (track_movers_) {
-    // A walking person who touched the robot is no lasting obstacle: his echo is at the contact point.
-    geometry_msgs::TransformStamped robot;
-    try {
-      robot = tf_buffer_.lookupTransform(local_costmap_->global_frame(), base_frame_, ros::Time(0));
-    } catch (const tf2::TransformException& e) {
-      ROS_WARN("move_base: no TF to check a bumper contact against the movers (%s); marking it", e.what());
+  // A walking person who touched the robot is no lasting obstacle: his echo is at the contact point (a tracked
+  // mover there, or any laser echo: what the lidar sees, the obstacle layer has and clears when it is gone).
+  geometry_msgs::TransformStamped robot;
+  try {
+    robot = tf_buffer_.lookupTransform(local_costmap_->global_frame(), base_frame_, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN("move_base: no TF to check a bumper contact against the scan (%s); marking it", e.what());
+  }
+  if (!robot.header.frame_id.empty()) {
+    tf2::Transform t;
+    tf2::fromMsg(robot.transform, t);
+    std::vector<Point2> in_local;
+    for (const Point2& p : points) {
+      const tf2::Vector3 v = t * tf2::Vector3(p.x, p.y, 0.0);
+      in_local.push_back({v.x(), v.y()});
     }
-    if (!robot.header.frame_id.empty()) {
-      tf2::Transform t;
-      tf2::fromMsg(robot.transform, t);
-      std::vector<Point2> in_local;
-      for (const Point2& p : points) {
-        const tf2::Vector3 v = t * tf2::Vector3(p.x, p.y, 0.0);
-        in_local.push_back({v.x(), v.y()});
-      }
-      const std::vector<Point2> unexplained = ContactsNotOnMovers(in_local, tracker_.Movers(), bumper_mover_margin_);
-      if (unexplained.size() < points.size()) {
-        std::vector<Point2> kept;
-        for (size_t i = 0; i < points.size(); ++i) {
-          for (const Point2& u : unexplained) {
-            if (u.x == in_local[i].x && u.y == in_local[i].y) {
-              kept.push_back(points[i]);
-              break;
-            }
+    std::vector<Point2> unexplained = in_local;
+    const char* why = nullptr;
+    if (track_movers_) {
+      unexplained = ContactsNotOnMovers(unexplained, tracker_.Movers(), bumper_mover_margin_);
+      if (unexplained.size() < in_local.size()) why = "by a moving obstacle (a person)";
+    }
+    const size_t before_echoes = unexplained.size();
+    if (bumper_echo_margin_ > 0.0) {
+      unexplained = ContactsNotSeen(unexplained, local_costmap_->last_points(), bumper_echo_margin_);
+      if (unexplained.size() < before_echoes && why == nullptr) why = "where the lidar sees something";
+    }
+    if (unexplained.size() < points.size()) {
+      std::vector<Point2> kept;
+      for (size_t i = 0; i < points.size(); ++i) {
+        for (const Point2& u : unexplained) {
+          if (u.x == in_local[i].x && u.y == in_local[i].y) {
+            kept.push_back(points[i]);
+            break;
           }
         }
-        ROS_WARN("move_base: %s bumper pressed by a moving obstacle (a person): %zu of %zu contact points not marked",
-                 name, points.size() - kept.size(), points.size());
-        points.swap(kept);
-        if (points.empty()) return;
       }
+      ROS_WARN("move_base: %s bumper pressed %s: %zu of %zu contact points not marked", name, why,
+               points.size() - kept.size(), points.size());
+      points.swap(kept);
+      if (points.empty()) return;
     }
   }
   const int local = local_costmap_->AddContacts(points);

@@ -91,6 +91,7 @@ class MoveBaseRos {
   ros::Subscriber simple_goal_sub_, scan_sub_, odom_sub_, bumper_sub_;
   // [m] beyond a tracked mover's radius: a bumper contact point this close to it is the mover, not marked
   double bumper_mover_margin_ = 0.15;
+  double bumper_echo_margin_ = 0.1;  // [m] a contact point this close to a laser echo is not marked
   // [s] a bumper press this soon after the last forward command is the robot's own push (marked)
   double bumper_forward_window_ = 0.5;
   static constexpr double kDrivingForward = 0.02;  // [m/s] slower counts as not driving forward

@@ -34,6 +34,12 @@ struct MovingObstacleConfig {
   // cannot see where it should be: no echo in that direction (the lidar's dead angle behind the robot) or a
   // nearer echo (occlusion). A person overtaking the robot walks into the dead angle and was forgotten there.
   double max_coast = 2.0;
+  // [s] as max_coast, while no echo at all lies in the mover's direction (the lidar's 40 deg dead angle behind the
+  // robot): nothing there can hide him, and a blind walker keeps walking. A walker faster than the robot, in its
+  // lane behind it, stays in the dead angle for as long as he takes to catch up (imvs_office session 7: 7.7 s,
+  // forgotten after 2 s, walked into the robot's back at 0.9 m/s). The prediction ends as soon as a beam passes
+  // through where he should be (the robot stepping aside turns the dead angle away).
+  double max_coast_blind = 6.0;
   double min_radius = 0.2;              // [m] a person seen from one side shows only part of the body
   double map_fraction = 0.5;            // a cluster with at least this share of its echoes on the map is static
 };
@@ -72,7 +78,9 @@ class MovingObstacleTracker {
                                 const std::vector<bool>* on_map) const;
   // True if an echo in `points` lies beyond the disc (x, y, radius) in its direction from `sensor`: the beam
   // passed where the track is predicted, so it is not there.
-  static bool SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y, double radius);
+  // `*blind` (optional): no echo at all lies in the disc's direction.
+  static bool SeenThrough(const Point2& sensor, const std::vector<Point2>& points, double x, double y, double radius,
+                          bool* blind = nullptr);
   bool IsMover(const Track& track) const;
   static void FitVelocity(Track* track);
 
@@ -86,6 +94,14 @@ class MovingObstacleTracker {
 // to later goals for the bumper layer's keep time after he has walked on. Same frame for points and movers.
 std::vector<Point2> ContactsNotOnMovers(const std::vector<Point2>& points, const std::vector<MovingObstacle>& movers,
                                         double margin);
+
+// The bumper contact points [m] with no laser echo (`echoes`, NaN entries ignored) within `margin` [m]: the bumper
+// layer is for what the lidar cannot see (glass, low objects). Where the lidar sees something at the contact, the
+// obstacle layer has it already, and if it is a person who had just started walking (not yet a tracked mover:
+// ContactsNotOnMovers misses him) a lasting mark is wrong — imvs_office session 7: a person stepping off from a pause
+// pressed the driving robot's centre bumper, the 120 s mark in front of it blocked every way out of a walker's lane,
+// and the next walker ran into the standing robot. Same frame for points and echoes.
+std::vector<Point2> ContactsNotSeen(const std::vector<Point2>& points, const std::vector<Point2>& echoes, double margin);
 
 }  // namespace iana_move_base
 
