@@ -12,7 +12,7 @@ RTF="${3:-2.0}"
 OUT="${4:-/tmp/sim_map_quality}"
 mkdir -p "$OUT"
 NAV="$(rospack find iana_navigation)"
-PORT=$((20000 + RANDOM % 20000))
+PORT="${MQ_PORT:-$((20000 + RANDOM % 20000))}"   # MQ_PORT: a fixed master port
 export ROS_MASTER_URI="http://localhost:${PORT}"
 roslaunch -p "$PORT" "$NAV/test/integration/sim_exploration.launch" world:="$WORLD" real_time_factor:="$RTF" \
   > "$OUT/${WORLD}_launch.log" 2>&1 &

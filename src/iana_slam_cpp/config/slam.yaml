@@ -20,6 +20,19 @@ voxel_size: 0.05              # m; one point per voxel bounds the matcher cost
 
 # Mapping
 resolution: 0.05              # m per cell of the submaps and the published map
+map_hit_probability: 0.7      # P(occupied | return in the cell), in (0.5, 1); only the published map, never matching
+map_miss_probability: 0.4     # P(occupied | beam passed through), in (0, 0.5). 0.3 (a cell is a wall only where returns
+                              # outnumber pass-throughs) mapped 0.5 % more of imvs_office but lost 13 % of its true wall
+                              # cells (docs/benchmarks.md, session 7); bad values: logged error and these defaults
+no_return_ray_length: 3.0     # m a beam without a return (+inf or >= range_max: glass, a room deeper than the lidar's
+                              # 6 m) clears the map's cells, clipped to the convex hull of the occupied cells so no free
+                              # space appears outside the walls seen; GMapping's maxUrange / Cartographer's
+                              # missing_data_ray_length (5 m) do the same without the clip. 0 = off. imvs_office offline:
+                              # 93.5 -> 96.5 % truth free mapped free (the facade band behind the south glass)
+no_return_hull_margin: 0.5    # m: those rays stop this far inside the hull (edges moved inwards), so a band along the
+                              # outermost walls stays as the returns left it: move_base plans only over known cells and
+                              # routed the robot through a 0.55 m desk-to-glass strip into the glass with 0.025 m
+                              # (imvs_office, session 7). Offline: 95.7 % (0.3 m: 96.3 %, 0.7 m: 95.2 %)
 keyframe_distance: 0.2        # m of travel before a scan becomes a graph node
 keyframe_angle: 0.087         # rad (5 deg) of rotation before a scan becomes a graph node
 submap_nodes: 25              # nodes per half submap (each submap holds 2x, two overlap)

@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -134,6 +135,35 @@ class SlamNode {
     p.param("voxel_size", o.filter.voxel_size, o.filter.voxel_size);
     p.param("resolution", o.field_resolution, o.field_resolution);
     o.map.resolution = o.field_resolution;
+    // Checked on their own (the other rendering options are the defaults here), so the error names them.
+    slam::OccupancyGridOptions rendering;
+    p.param("map_hit_probability", rendering.hit_probability, o.map.hit_probability);
+    p.param("map_miss_probability", rendering.miss_probability, o.map.miss_probability);
+    std::string invalid;
+    if (slam::ValidOccupancyGridOptions(rendering, &invalid)) {
+      o.map.hit_probability = rendering.hit_probability;
+      o.map.miss_probability = rendering.miss_probability;
+    } else {
+      ROS_ERROR("slam_node: map_hit_probability %g / map_miss_probability %g: %s; using the defaults %g / %g",
+                rendering.hit_probability, rendering.miss_probability, invalid.c_str(), o.map.hit_probability,
+                o.map.miss_probability);
+    }
+    double no_return = o.no_return_ray_length;
+    p.param("no_return_ray_length", no_return, no_return);
+    if (no_return >= 0.0 && std::isfinite(no_return)) {
+      o.no_return_ray_length = no_return;
+    } else {
+      ROS_ERROR("slam_node: no_return_ray_length %g is not a length >= 0 m; using the default %g m", no_return,
+                o.no_return_ray_length);
+    }
+    double hull_margin = o.no_return_hull_margin;
+    p.param("no_return_hull_margin", hull_margin, hull_margin);
+    if (hull_margin >= 0.0 && std::isfinite(hull_margin)) {
+      o.no_return_hull_margin = hull_margin;
+    } else {
+      ROS_ERROR("slam_node: no_return_hull_margin %g is not a length >= 0 m; using the default %g m", hull_margin,
+                o.no_return_hull_margin);
+    }
     p.param("keyframe_distance", o.keyframe_distance, o.keyframe_distance);
     p.param("keyframe_angle", o.keyframe_angle, o.keyframe_angle);
     p.param("submap_nodes", o.submap_nodes, o.submap_nodes);

@@ -1,5 +1,6 @@
 #include "iana_slam_cpp/slam/occupancy_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -10,6 +11,19 @@ namespace slam {
 namespace {
 float LogOdds(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 }  // namespace
+
+bool ValidOccupancyGridOptions(const OccupancyGridOptions& o, std::string* error) {
+  // Written as "!(inside)" so that NaN fails every test.
+  const char* what = nullptr;
+  if (!(o.hit_probability > 0.5 && o.hit_probability < 1.0)) what = "hit_probability must be in (0.5, 1)";
+  else if (!(o.miss_probability > 0.0 && o.miss_probability < 0.5)) what = "miss_probability must be in (0, 0.5)";
+  else if (!(o.free_threshold > 0.0 && o.free_threshold < 0.5)) what = "free_threshold must be in (0, 0.5)";
+  else if (!(o.occupied_threshold > 0.5 && o.occupied_threshold < 1.0)) what = "occupied_threshold must be in (0.5, 1)";
+  else if (!(o.resolution > 0.0)) what = "resolution must be > 0";
+  else if (!(o.clamp_log_odds > 0.0)) what = "clamp_log_odds must be > 0";
+  if (what != nullptr && error != nullptr) *error = what;
+  return what == nullptr;
+}
 
 OccupancyGrid::OccupancyGrid(const OccupancyGridOptions& options)
     : options_(options),
@@ -79,6 +93,65 @@ double OccupancyGrid::Probability(double x, double y) const {
 }
 
 bool OccupancyGrid::IsKnown(double x, double y) const { return !std::isnan(grid_.Get(grid_.CellX(x), grid_.CellY(y))); }
+
+std::vector<Eigen::Vector2d> OccupancyGrid::OccupiedHull() const {
+  const float occ = LogOdds(options_.occupied_threshold);
+  const double r = grid_.resolution();
+  // The outer corners of each row's first and last occupied cell hold the hull of all of them.
+  std::vector<Eigen::Vector2d> corners;
+  for (int iy = 0; iy < grid_.height(); ++iy) {
+    int lo = -1, hi = -1;
+    for (int ix = 0; ix < grid_.width(); ++ix) {
+      if (!(grid_.At(ix, iy) > occ)) continue;  // NaN (never observed) is not occupied
+      if (lo < 0) lo = ix;
+      hi = ix;
+    }
+    if (lo < 0) continue;
+    const double y0 = grid_.origin_y() + iy * r, y1 = y0 + r;
+    const double x0 = grid_.origin_x() + lo * r, x1 = grid_.origin_x() + (hi + 1) * r;
+    corners.insert(corners.end(), {{x0, y0}, {x0, y1}, {x1, y0}, {x1, y1}});
+  }
+  // Andrew's monotone chain.
+  std::sort(corners.begin(), corners.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  if (corners.size() < 3) return {};
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * corners.size());
+  size_t k = 0;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], corners[i]) <= 0) --k;
+    hull[k++] = corners[i];
+  }
+  for (size_t i = corners.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], corners[i - 1]) <= 0) --k;
+    hull[k++] = corners[i - 1];
+  }
+  hull.resize(k - 1);
+  if (hull.size() < 3) return {};
+  return hull;
+}
+
+double ClipToConvexPolygon(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& origin,
+                           const Eigen::Vector2d& direction, double max_length, double margin) {
+  if (hull.size() < 3) return -1.0;
+  double t = max_length;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d e = hull[(i + 1) % hull.size()] - hull[i];
+    const double length = e.norm();
+    if (!(length > 0.0)) continue;
+    const Eigen::Vector2d w = origin - hull[i];
+    // distance left of the edge beyond the margin, and how fast the ray loses it
+    const double inside = (e.x() * w.y() - e.y() * w.x()) / length - margin;
+    const double rate = (e.x() * direction.y() - e.y() * direction.x()) / length;
+    if (inside < 0.0) return -1.0;
+    if (rate < 0.0) t = std::min(t, inside / -rate);
+  }
+  return t;
+}
 
 OccupancyMap OccupancyGrid::ToMap() const {
   OccupancyMap map;

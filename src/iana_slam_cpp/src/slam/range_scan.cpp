@@ -21,6 +21,17 @@ PointCloud2D ScanToPoints(const RangeScan& scan, const ScanFilterOptions& option
   return points;
 }
 
+std::vector<float> NoReturnAngles(const RangeScan& scan, const ScanFilterOptions& options) {
+  std::vector<float> angles;
+  const double hi = scan.range_max > 0.0 ? std::min(options.max_range, scan.range_max) : options.max_range;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (std::isnan(r) || !(r >= hi)) continue;  // +inf passes, -inf (too close) does not
+    angles.push_back(static_cast<float>(scan.angle_min + static_cast<double>(i) * scan.angle_increment));
+  }
+  return angles;
+}
+
 PointCloud2D VoxelFilter(const PointCloud2D& points, double voxel_size) {
   if (voxel_size <= 0.0) return points;
   PointCloud2D out;

@@ -72,7 +72,7 @@ Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom,
   last_odom_ = odom;
   last_local_ = local;
   if (make_node) {
-    AddNode(time, local, laser_offset, std::move(points), all_points);
+    AddNode(time, local, laser_offset, std::move(points), all_points, NoReturnAngles(scan, options_.filter));
     last_node_time_ = time;
   }
   const int node = static_cast<int>(nodes_.size()) - 1;
@@ -83,12 +83,12 @@ Pose2 SlamSystem::AddScan(double time, const RangeScan& scan, const Pose2& odom,
 }
 
 void SlamSystem::AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points,
-                         const PointCloud2D& all_points) {
+                         const PointCloud2D& all_points, std::vector<float> no_return) {
   const int id = static_cast<int>(nodes_.size());
   Pose2 global = local;
   if (id > 0) global = GlobalOf(id - 1) * Between(nodes_[id - 1].local, local);
   graph_.AddNode(global);
-  nodes_.push_back(Node{time, local, laser_offset, std::move(points)});
+  nodes_.push_back(Node{time, local, laser_offset, std::move(points), std::move(no_return)});
   ++stats_.nodes;
   if (id > 0) {
     PoseGraphEdge e;
@@ -230,6 +230,21 @@ OccupancyMap SlamSystem::BuildMap() const {
   OccupancyGrid grid(options_.map);
   for (size_t i = 0; i < nodes_.size(); ++i) {
     grid.InsertScan(GlobalOf(static_cast<int>(i)) * nodes_[i].laser_offset, nodes_[i].points);
+  }
+  if (options_.no_return_ray_length > 0.0) {
+    const std::vector<Eigen::Vector2d> hull = grid.OccupiedHull();
+    // At least half a cell inside the hull: its edges run along the outermost walls' cells.
+    const double margin = std::max(options_.no_return_hull_margin, 0.5 * options_.map.resolution);
+    for (size_t i = 0; i < nodes_.size() && !hull.empty(); ++i) {
+      const Pose2 sensor = GlobalOf(static_cast<int>(i)) * nodes_[i].laser_offset;
+      for (const float angle : nodes_[i].no_return) {
+        const double a = sensor.theta + angle;
+        const double length = ClipToConvexPolygon(hull, sensor.Translation(), Eigen::Vector2d(std::cos(a), std::sin(a)),
+                                                  options_.no_return_ray_length, margin);
+        if (length < 0.0) break;  // the sensor stands outside the shrunk hull: none of its rays
+        if (length > 0.0) grid.InsertFreeRay(sensor, angle, length);
+      }
+    }
   }
   return grid.ToMap();
 }

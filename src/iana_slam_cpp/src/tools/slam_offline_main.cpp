@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -24,9 +26,14 @@ void Usage() {
   std::fprintf(stderr,
                "usage: slam_offline --log FILE [--trajectory OUT.txt] [--map OUT_PREFIX] [--quiet]\n"
                "                    [--scan-topic scan] [--odom-frame odom] [--base-frame base_footprint]\n"
+               "                    [--map-hit-probability P] [--map-miss-probability P] [--no-return-ray-length M]\n"
+               "                    [--no-return-hull-margin M]\n"
                "  FILE: CARMEN log with FLASER or ROBOTLASER1 lines (gzip or plain), or a ROS 1 .bag\n"
                "        with sensor_msgs/LaserScan and odometry in /tf, or a BreezySLAM Mines log (.dat or\n"
-               "        .dat.gz: wheel encoders + Hokuyo URG-04LX)\n");
+               "        .dat.gz: wheel encoders + Hokuyo URG-04LX)\n"
+               "  --map-*-probability: the map rendering's hit/miss update (config/slam.yaml map_hit_probability,\n"
+               "        map_miss_probability), --no-return-ray-length (0 = off) and --no-return-hull-margin: they change\n"
+               "        only the written map, never the trajectory\n");
 }
 
 void Progress(size_t done, size_t total) {
@@ -42,6 +49,7 @@ void Progress(size_t done, size_t total) {
 int main(int argc, char** argv) {
   std::string log, trajectory, map_prefix, scan_topic = "scan", odom_frame = "odom", base_frame = "base_footprint";
   bool quiet = false;
+  slam::SlamOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--log" && i + 1 < argc) log = argv[++i];
@@ -51,6 +59,10 @@ int main(int argc, char** argv) {
     else if (a == "--scan-topic" && i + 1 < argc) scan_topic = argv[++i];
     else if (a == "--odom-frame" && i + 1 < argc) odom_frame = argv[++i];
     else if (a == "--base-frame" && i + 1 < argc) base_frame = argv[++i];
+    else if (a == "--map-hit-probability" && i + 1 < argc) options.map.hit_probability = std::atof(argv[++i]);
+    else if (a == "--map-miss-probability" && i + 1 < argc) options.map.miss_probability = std::atof(argv[++i]);
+    else if (a == "--no-return-ray-length" && i + 1 < argc) options.no_return_ray_length = std::atof(argv[++i]);
+    else if (a == "--no-return-hull-margin" && i + 1 < argc) options.no_return_hull_margin = std::atof(argv[++i]);
     else {
       Usage();
       return 2;
@@ -58,6 +70,16 @@ int main(int argc, char** argv) {
   }
   if (log.empty()) {
     Usage();
+    return 2;
+  }
+  std::string invalid;
+  if (!(options.no_return_ray_length >= 0.0 && std::isfinite(options.no_return_ray_length)) ||
+      !(options.no_return_hull_margin >= 0.0 && std::isfinite(options.no_return_hull_margin))) {
+    std::fprintf(stderr, "slam_offline: --no-return-ray-length / --no-return-hull-margin must be finite and >= 0 m\n");
+    return 2;
+  }
+  if (!slam::ValidOccupancyGridOptions(options.map, &invalid)) {
+    std::fprintf(stderr, "slam_offline: %s\n", invalid.c_str());
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -94,7 +116,7 @@ int main(int argc, char** argv) {
   if (log_stats.malformed > 0) {
     std::fprintf(stderr, "slam_offline: skipped %zu malformed lines\n", log_stats.malformed);
   }
-  slam::SlamSystem system{slam::SlamOptions()};
+  slam::SlamSystem system{options};
   const bool bar = !quiet && isatty(STDERR_FILENO);
   for (size_t i = 0; i < records.size(); ++i) {
     const LaserRecord& r = records[i];

@@ -73,6 +73,47 @@ TEST(SlamSystemTest, EmptyAndInvalidScansFallBackToOdometry) {
   EXPECT_EQ(slam.num_scans(), 2u);
 }
 
+// A 6 x 4 m room whose south wall has a 3 m glass front (no segment: the lidar sees through it and
+// nothing lies beyond): the beams through it return nothing.
+OccupancyMap GlassRoomMap(const SlamOptions& options) {
+  const std::vector<test::Segment> world{{0, 0, 1.5, 0}, {4.5, 0, 6, 0}, {6, 0, 6, 4}, {6, 4, 0, 4}, {0, 4, 0, 0},
+                                         {2.0, 3.0, 2.6, 3.0}};
+  SlamSystem slam{options};
+  for (int i = 0; i < 9; ++i) {
+    const Pose2 pose(2.0 + 0.25 * i, 2.0, 0.05 * i);
+    slam.AddScan(0.5 * i, test::SimulateScan(world, pose, 360, 6.0), pose, Pose2());
+  }
+  return slam.BuildMap();
+}
+
+int8_t CellAt(const OccupancyMap& map, double x, double y) {
+  const int ix = static_cast<int>(std::floor((x - map.origin_x) / map.resolution));
+  const int iy = static_cast<int>(std::floor((y - map.origin_y) / map.resolution));
+  if (ix < 0 || iy < 0 || ix >= map.width || iy >= map.height) return -1;
+  return map.data[static_cast<size_t>(iy) * map.width + ix];
+}
+
+TEST(SlamSystemTest, BeamsWithoutReturnClearTheRoomUpToTheGlassButNotBeyondIt) {
+  // First pose = map origin: the world's (2, 2) is the map's (0, 0).
+  SlamOptions off;
+  off.no_return_ray_length = 0.0;
+  const OccupancyMap before = GlassRoomMap(off);
+  const OccupancyMap after = GlassRoomMap(SlamOptions());
+  // 0.8 m before the glass, straight south of the robot: only beams through the glass cross it
+  EXPECT_EQ(CellAt(before, 1.0, -1.2), -1);
+  EXPECT_EQ(CellAt(after, 1.0, -1.2), 0);
+  // within no_return_hull_margin (0.5 m) of the walls' hull the beams without a return clear nothing,
+  // and beyond the glass (outside the hull) nothing becomes free, even within no_return_ray_length
+  EXPECT_EQ(CellAt(after, 1.0, -1.7), -1);
+  EXPECT_EQ(CellAt(after, 1.0, -2.3), -1);
+  EXPECT_EQ(CellAt(after, 1.0, -2.8), -1);
+  // the walls stay walls (they lie on cell edges: a hit may fall on either side)
+  EXPECT_TRUE(CellAt(after, 3.98, 0.5) == 100 || CellAt(after, 4.02, 0.5) == 100);
+  EXPECT_TRUE(CellAt(after, -1.25, -1.98) == 100 || CellAt(after, -1.25, -2.02) == 100);
+  EXPECT_EQ(CellAt(after, 3.98, 0.5) == 100 || CellAt(after, 4.02, 0.5) == 100,
+            CellAt(before, 3.98, 0.5) == 100 || CellAt(before, 4.02, 0.5) == 100);
+}
+
 }  // namespace
 }  // namespace slam
 }  // namespace iana_slam_cpp

@@ -3,7 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "iana_slam_cpp/slam/grid2d.h"
 #include "iana_slam_cpp/slam/pose2.h"
@@ -32,6 +35,16 @@ struct OccupancyGridOptions {
   double free_threshold = 0.196;
 };
 
+// False (and why in *error) unless 0.5 < hit_probability < 1, 0 < miss_probability < 0.5,
+// 0 < free_threshold < 0.5 < occupied_threshold < 1, resolution > 0 and clamp_log_odds > 0 (NaN fails).
+bool ValidOccupancyGridOptions(const OccupancyGridOptions& options, std::string* error);
+
+// Largest t in [0, max_length] such that origin + s * direction (unit) lies inside the convex polygon
+// `hull` (counter-clockwise) shrunk by `margin` [m] (every edge moved inwards) for all s in [0, t];
+// -1 if origin lies outside it (Cyrus-Beck clipping).
+double ClipToConvexPolygon(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& origin,
+                           const Eigen::Vector2d& direction, double max_length, double margin = 0.0);
+
 class OccupancyGrid {
  public:
   explicit OccupancyGrid(const OccupancyGridOptions& options = OccupancyGridOptions());
@@ -45,6 +58,10 @@ class OccupancyGrid {
   // Probability of occupancy of the cell at world (x, y) [m]; 0.5 when unknown.
   double Probability(double x, double y) const;
   bool IsKnown(double x, double y) const;
+
+  // Convex hull [m] (counter-clockwise, outer cell corners) of the cells above occupied_threshold;
+  // empty if fewer than three corners span an area.
+  std::vector<Eigen::Vector2d> OccupiedHull() const;
 
   OccupancyMap ToMap() const;
   void Clear();

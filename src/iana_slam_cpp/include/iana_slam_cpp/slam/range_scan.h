@@ -31,6 +31,11 @@ struct ScanFilterOptions {
 // out-of-range readings are dropped (a dead sector simply yields no points).
 PointCloud2D ScanToPoints(const RangeScan& scan, const ScanFilterOptions& options);
 
+// Sensor-frame angles [rad] of the beams that returned nothing within range: +inf (REP 117) or a reading
+// at or beyond range_max (or the filter's max_range). NaN, 0, negative and too-close readings carry no
+// information (dropouts, a shadowed sector) and are not listed.
+std::vector<float> NoReturnAngles(const RangeScan& scan, const ScanFilterOptions& options);
+
 // Keeps the first point that falls into each square voxel of edge voxel_size [m]; the order
 // of the scan makes this deterministic, and one point per voxel bounds the matcher cost.
 PointCloud2D VoxelFilter(const PointCloud2D& points, double voxel_size);

@@ -52,6 +52,16 @@ struct SlamOptions {
   int optimize_every_n_nodes = 40;     // batch the loop closures: one solve per this many nodes
 
   OccupancyGridOptions map;
+  // A beam without a return (glass, a room deeper than the lidar's range) clears the map's cells up to
+  // this length [m], as GMapping's maxUrange and Cartographer's missing_data_ray_length do; 0 = off.
+  // Clipped to the convex hull of the map's occupied cells, so that no free space appears outside the
+  // walls seen so far (behind a glass front at a convex building's edge: the glass is in no map and no
+  // costmap, and free cells beyond it would be frontiers the robot drives into).
+  double no_return_ray_length = 3.0;
+  // The rays stop this far [m] inside that hull: a band along the outermost walls (a glass front's
+  // desk-to-window strip) stays as the returns left it, so move_base, which plans only over known
+  // cells, does not route the robot along the unseen glass.
+  double no_return_hull_margin = 0.5;
 
   SlamOptions() { optimizer.huber_delta = 3.0; }
 };

@@ -41,7 +41,8 @@ class SlamSystem {
   // map -> odom transform implied by the latest scan (identity before the first scan).
   Pose2 MapToOdom() const { return map_to_odom_; }
 
-  // Occupancy map from every node at its optimised pose.
+  // Occupancy map from every node at its optimised pose: returns as hits (the rays to them as misses),
+  // then beams without a return as misses up to no_return_ray_length inside the occupied cells' bounds.
   OccupancyMap BuildMap() const;
   const SlamStatistics& statistics() const { return stats_; }
   size_t SubmapMemoryBytes() const;
@@ -53,6 +54,7 @@ class SlamSystem {
     Pose2 local;          // robot pose in the front end's (drifting) frame
     Pose2 laser_offset;   // sensor in robot frame
     PointCloud2D points;  // filtered returns, sensor frame
+    std::vector<float> no_return;  // sensor-frame angles [rad] of the beams without a return
   };
   struct Submap {
     explicit Submap(const SlamOptions& o) : field(o.field_resolution, o.field_sigma) {}
@@ -68,7 +70,7 @@ class SlamSystem {
   };
 
   void AddNode(double time, const Pose2& local, const Pose2& laser_offset, PointCloud2D points,
-               const PointCloud2D& all_points);
+               const PointCloud2D& all_points, std::vector<float> no_return);
   void SearchLoopClosures(int node_id);
   Pose2 GlobalOf(int node_id) const { return graph_.node(node_id); }
 
