@@ -6,7 +6,7 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS nodes/iana_navigation_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-catkin_install_python(PROGRAMS benchmark/explore_benchmark.py benchmark/plot_exploration.py
+catkin_install_python(PROGRAMS benchmark/explore_benchmark.py benchmark/plot_exploration.py benchmark/coverage_misses.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS benchmark/explore_benchmark.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

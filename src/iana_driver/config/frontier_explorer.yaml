@@ -37,6 +37,10 @@ goal_search: 0.8                 # m a goal may move away from its frontier to l
 goal_unknown_clearance: 0.3      # m from a goal to the nearest unknown cell: the 0.18 m body stays on known cells
                                  # (behind glass the unknown begins at the window, which no map holds); 0.6 m (with
                                  # gain_weight 1.5) lost a doorway in houseexpo_4fe5 (77 % instead of 97 %)
+window_unknown_clearance: 0.6     # m, the same for a window frontier's goal (the unknown there is the glass, in no map or
+                                 # costmap): goals 0.3 m from it put the robot's front against imvs_office's south glass
+                                 # (6 of 16 contacts in session 6's three runs); no cell that far within goal_search: the
+                                 # window frontier is dropped (outside lies nothing to map)
 goal_clearance: 0.35             # m from a goal to the nearest occupied cell: no goals in gaps the robot barely fits
                                  # (0.6 m desk-to-window strip: minutes of oscillating and bumping there)
 stuck_timeout: 30.0              # s within stuck_radius while driving to goals -> random escape drive (thesis 3.8.4)

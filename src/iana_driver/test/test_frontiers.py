@@ -534,15 +534,21 @@ def test_a_far_goal_reached_without_the_map_growing_is_visited_at_once():
     assert ex.update(g, goal + (0.0,), ex.cfg.seen_delay).kind == COMPLETE
 
 
-def test_a_frontier_hidden_as_seen_through_gets_one_visit_before_the_map_counts_as_closed():
-    # houseexpo_4fe5: a door into a room deeper than the lidar's range looks like glass (no return); the
-    # seen-through rule cut its frontier below min_frontier_size and exploration ended "complete" at 57 %
+def glass_room_seen_from_views():
+    """(grid, explorer): glass_room() after the explorer saw it from VIEWS (1 s apart, seen-through rule on)."""
     g = glass_room()
     ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
                                                  complete_confirmations=1, goal_reached_radius=0.0,
                                                  trail_spacing=0.1))
     for t, (x, y) in enumerate(VIEWS):
         ex.update(g, (x, y, 0.0), float(t))
+    return g, ex
+
+
+def test_a_frontier_hidden_as_seen_through_gets_one_visit_before_the_map_counts_as_closed():
+    # houseexpo_4fe5: a door into a room deeper than the lidar's range looks like glass (no return); the
+    # seen-through rule cut its frontier below min_frontier_size and exploration ended "complete" at 57 %
+    g, ex = glass_room_seen_from_views()
     dec = ex.update(g, (2.7, 1.5, 0.0), 10.0)
     assert dec.kind == GOAL and len(dec.frontiers) == 1 and "last look" in dec.reason   # the "glass"
     assert dec.goal[0] > 3.3                                        # at the window, beside column 40 (x 4.0)
@@ -555,12 +561,7 @@ def test_a_frontier_hidden_as_seen_through_gets_one_visit_before_the_map_counts_
 
 
 def test_the_last_look_through_a_door_opens_the_room_behind_it():
-    g = glass_room()
-    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, seen_range=3.0, seen_delay=4.0, seen_views=6,
-                                                 complete_confirmations=1, goal_reached_radius=0.0,
-                                                 trail_spacing=0.1))
-    for t, (x, y) in enumerate(VIEWS):
-        ex.update(g, (x, y, 0.0), float(t))
+    g, ex = glass_room_seen_from_views()
     goal = ex.update(g, (2.7, 1.5, 0.0), 10.0).goal
     ex.goal_reached()
     # from the goal the lidar reached the room's walls: a bigger room, a new frontier further east

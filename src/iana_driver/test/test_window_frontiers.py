@@ -91,6 +91,45 @@ def test_explorer_goes_to_the_door_before_the_window():
     assert off.update(office(), (7.0, 1.0, 0.0), 0.0).goal[1] < 1.0
 
 
+GLASS_Y = 0.6      # the south facade's row 5 ends at y 0.6: the glass line the lidar never sees
+
+
+def window_goal(**cfg):
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, goal_clearance=0.3, seen_range=0.0, **cfg))
+    d = office().data.copy()
+    d[16, 20:30] = 100                 # no door: the window is the only frontier
+    d[17:75, 6:94] = 0                 # the rooms behind the wall were seen (their unknown would block the corridor)
+    dec = ex.update(Grid(d, RES), (7.0, 1.0, 0.0), 0.0)
+    assert dec.kind == "goal" and len(dec.frontiers) == 1 and dec.frontiers[0].window
+    return dec.goal
+
+
+def test_a_window_goal_keeps_window_unknown_clearance_from_the_glass():
+    # imvs_office session 6: window goals 0.3 m from the unknown were 0.3 m from the unseen south glass, and the
+    # robot touched it after 6 of them
+    assert window_goal()[1] - GLASS_Y >= 0.6
+    assert window_goal(window_unknown_clearance=0.3)[1] - GLASS_Y < 0.6    # the old rule: nearer
+
+
+def test_a_door_goal_keeps_the_ordinary_unknown_clearance():
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, goal_clearance=0.3, seen_range=0.0))
+    dec = ex.update(office(), (7.0, 1.0, 0.0), 0.0)
+    door = [f for f in dec.frontiers if not f.window]
+    assert len(door) == 1 and 1.7 - door[0].goal[1] < 0.6     # the unknown begins at the door line (y 1.7)
+
+
+def test_a_window_frontier_without_a_goal_that_far_from_the_glass_is_dropped():
+    ex = FrontierExplorer(FrontierExplorerConfig(robot_radius=0.2, goal_clearance=0.3, seen_range=0.0,
+                                                 complete_confirmations=1))
+    d = office().data.copy()
+    d[16, 20:30] = 100
+    d[11:17, 6:94] = -1                # the corridor is only 0.5 m deep now: no cell 0.6 m from the glass
+    d[11, 6:94] = 100
+    dec = ex.update(Grid(d, RES), (7.0, 0.8, 0.0), 0.0)
+    assert not [f for f in dec.frontiers if f.window]
+    assert dec.kind == "complete"
+
+
 
 class _F:
     def __init__(self, goal, dist, size=1.0):

@@ -16,7 +16,8 @@ import random
 import numpy as np
 from dataclasses import dataclass, field
 
-from iana_driver.frontiers import grow, blocked_by_costmap, detect_frontiers, mark_window_frontiers
+from iana_driver.frontiers import (blocked_by_costmap, detect_frontiers, keep_window_goals_clear, mark_window_frontiers,
+                                   solid_unknown)
 from iana_driver.grid import dilate
 from iana_driver.selection import Blacklist, SelectionConfig, is_current, select_frontier
 
@@ -40,6 +41,7 @@ class FrontierExplorerConfig:
     max_goal_cost: int = 99           # move_base costmap value (0..100) from which a cell is no goal (99 inscribed)
     goal_search: float = 0.8          # m: how far from its frontier a goal may move to leave a blocked cell
     goal_unknown_clearance: float = 0.3  # m from the nearest unknown cell to a goal: the body stays on known cells
+    window_unknown_clearance: float = 0.6  # m, the same for window frontiers' goals (the unknown there is glass)
     goal_clearance: float = 0.35      # m from the nearest occupied cell to a goal (robot_radius only for the BFS)
     stuck_timeout: float = 30.0       # s the robot may stay within stuck_radius while driving to goals
     stuck_radius: float = 0.3         # m
@@ -65,7 +67,7 @@ class FrontierExplorerConfig:
         for k in ("robot_radius", "min_frontier_size", "snap_radius", "progress_timeout",
                   "progress_distance", "blacklist_radius", "random_duration", "off_map_duration", "goal_search", "stuck_timeout",
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
-                  "goal_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
+                  "goal_unknown_clearance", "window_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
                   "probe_reached_radius",
                   "window_margin", "window_radius", "window_room_area"):
             v = getattr(self, k)
@@ -234,14 +236,21 @@ class FrontierExplorer:
     def _hidden_frontiers(self, grid, pose, detect):
         """The frontiers the seen-through rule dropped (detection without it), minus given-up areas."""
         blocked, fallback = detect
-        found, _ = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold, self.cfg.robot_radius,
-                                    self.cfg.min_frontier_size, self.cfg.snap_radius, blocked, self.cfg.goal_search,
-                                    None, 0.0, self.cfg.seen_views, fallback)
+        found, reach = detect_frontiers(grid, pose[:2], self.cfg.occupied_threshold, self.cfg.robot_radius,
+                                        self.cfg.min_frontier_size, self.cfg.snap_radius, blocked,
+                                        self.cfg.goal_search, None, 0.0, self.cfg.seen_views, fallback)
         found = [f for f in found if not self.given_up.contains(f.goal)]
         if self.cfg.selection.window_penalty > 0:
             mark_window_frontiers(grid, found, self.cfg.occupied_threshold, self.cfg.window_margin,
                                   self.cfg.window_radius, self.cfg.window_room_area)
+            found = self._window_goals_clear(grid, found, reach, blocked)
         return found
+
+    def _window_goals_clear(self, grid, frontiers, reach, blocked):
+        if self.cfg.window_unknown_clearance <= self.cfg.goal_unknown_clearance:
+            return frontiers
+        return keep_window_goals_clear(grid, frontiers, reach, blocked, self.cfg.window_unknown_clearance,
+                                       self.cfg.goal_search)
 
     def _probe(self, grid, pose, now, costmap_blocked):
         """GOAL to the doorway of a visited frontier that is no window, or None when none is left.
@@ -307,9 +316,7 @@ class FrontierExplorer:
             # the imvs_office window front behind a desk for 200 s).
             # Only unknown cells inside unknown areas count: the specks between diverging lidar beams a few
             # metres out would block every goal there (seen: "complete" after 10 s at the imvs_office start).
-            unknown = grid.unknown_mask()
-            solid = unknown & ~grow(~unknown, diagonal=True)
-            near_unknown = dilate(solid, self.cfg.goal_unknown_clearance / grid.resolution + 1.0)
+            near_unknown = dilate(solid_unknown(grid.unknown_mask()), self.cfg.goal_unknown_clearance / grid.resolution + 1.0)
             blocked = near_unknown if blocked is None else blocked | near_unknown
         if self.cfg.goal_clearance > self.cfg.robot_radius:
             # Goals in gaps the robot barely fits (the 0.6 m strip between a desk and the window) made move_base
@@ -326,6 +333,8 @@ class FrontierExplorer:
             # (the last 10 frontiers of a 94.3 % run were all there); those strips are now left for last.
             mark_window_frontiers(grid, frontiers, self.cfg.occupied_threshold, self.cfg.window_margin,
                                   self.cfg.window_radius, self.cfg.window_room_area)
+            # their goals 0.3 m from the unknown were 0.3 m from the unseen glass: 6 contacts in 3 imvs_office runs
+            frontiers = self._window_goals_clear(grid, frontiers, reach, blocked)
         self.frontiers = frontiers
         if self._bump_escape:
             self._bump_escape, self._escaping_bump = False, True

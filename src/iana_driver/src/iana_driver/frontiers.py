@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from iana_driver.grid import standable_mask
+from iana_driver.grid import dilate, standable_mask
 
 _N4 = ((1, 0), (-1, 0), (0, 1), (0, -1))
 _N8 = _N4 + ((1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -330,3 +330,44 @@ def mark_window_frontiers(grid, frontiers, occupied_threshold, margin, radius, r
         d = disc[ra - r + n:rb - r + n, ca - c + n:cb - c + n]
         f.window = float((unknown[ra:rb, ca:cb] & d).sum()) * res * res < room_area
     return frontiers
+
+
+def solid_unknown(unknown):
+    """Unknown cells whose 8 neighbours are all unknown: the inside of unknown areas, not the specks between
+    diverging lidar beams a few metres out."""
+    return unknown & ~grow(~unknown, diagonal=True)
+
+
+def keep_window_goals_clear(grid, frontiers, reach, blocked, clearance, goal_search):
+    """Moves each window frontier's goal to a reached cell at least clearance m from the unknown (within goal_search
+    m of the frontier, not on a blocked cell); a window frontier without such a cell is dropped.
+
+    Behind glass the last free cell is the glass itself, which neither SLAM's map nor move_base's costmap holds:
+    goals 0.3 m from the unknown put the robot's front against it (session 6, imvs_office: 6 of 16 contacts at the
+    south glass, each after a window goal at the end of a run). The unknown is dilated only around the window
+    frontiers (the whole office grid at this radius would cost ~0.3 s per update)."""
+    windows = [f for f in frontiers if f.window]
+    if not windows or clearance <= 0 or reach is None or reach.distance is None:
+        return frontiers
+    res = grid.resolution
+    h, w = grid.data.shape
+    radius = clearance / res + 1.0 + 1e-6    # from the solid unknown, one cell behind its edge; 0.6 / 0.05 < 12
+    search = max(1, int(math.ceil(goal_search / res)))
+    pad = search + int(math.ceil(radius)) + 2
+    unknown = grid.unknown_mask()
+    far = np.zeros((h, w), dtype=bool) if blocked is None else blocked.copy()
+    for f in windows:
+        m = np.asarray(f.cells)
+        r0, c0 = max(0, m[:, 0].min() - pad), max(0, m[:, 1].min() - pad)
+        r1, c1 = min(h, m[:, 0].max() + pad + 1), min(w, m[:, 1].max() + pad + 1)
+        far[r0:r1, c0:c1] |= dilate(solid_unknown(unknown[r0:r1, c0:c1]), radius)
+    kept = []
+    for f in frontiers:
+        if f.window:
+            m = np.asarray(f.cells, dtype=float)
+            best = _goal_cell(f.cells, reach, (m[:, 0].mean(), m[:, 1].mean()), far, search)
+            if best is None:
+                continue
+            f.goal_cell, f.goal, f.path_distance = best, grid.to_world(*best), float(reach.distance[best]) * res
+        kept.append(f)
+    return kept

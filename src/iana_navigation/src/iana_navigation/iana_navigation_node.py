@@ -12,6 +12,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 import iana_msgs.msg as msg
 from iana_navigation.arbiter import DriverArbiter
 from iana_navigation.downstream import run_goal
+from iana_navigation.params import checked_duration
 from iana_navigation.results import goto_error_code, pose_is_valid
 
 
@@ -24,10 +25,10 @@ class _RosClock:
 
 class NavigationNode:
     def __init__(self):
-        self.server_timeout = float(rospy.get_param("~server_timeout", 5.0))
-        self.handover_timeout = float(rospy.get_param("~handover_timeout", 10.0))
-        self.poll_period = float(rospy.get_param("~poll_period", 0.05))
-        self.result_timeout = float(rospy.get_param("~result_timeout", 2.0))
+        self.server_timeout = self._duration("server_timeout", 5.0)
+        self.handover_timeout = self._duration("handover_timeout", 10.0)
+        self.poll_period = self._duration("poll_period", 0.05)
+        self.result_timeout = self._duration("result_timeout", 2.0, allow_zero=True)
         self.arbiter = DriverArbiter()
         self.base_frame = rospy.get_param("~base_frame", "base_footprint")
         self.tf = tf2_ros.Buffer()
@@ -49,6 +50,13 @@ class NavigationNode:
         }
         for s in self.servers.values():
             s.start()
+
+    @staticmethod
+    def _duration(name, default, allow_zero=False):
+        value, error = checked_duration(name, rospy.get_param("~" + name, default), default, allow_zero)
+        if error:
+            rospy.logerr(error)
+        return value
 
     def _forward(self, name, client, goal, feedback):
         """Run goal on client while holding the base. Returns (state, result, text) or ('unavailable', ...)
