@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from iana_text_recognition import label_store
+from iana_text_recognition.map_correction import Correction
 from iana_text_recognition.door_sign_fusion import (KIND_NAME_LINE, KIND_ROOM_NUMBER, DoorSignMap, FusionConfig,
                                                     Sighting, find_label, group_texts)
 from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall, edge_pixels,
@@ -364,3 +365,26 @@ def test_edge_pixels_are_the_room_numbers_own_edges():
     room, _, box, _ = group_texts(texts)[0]
     assert edge_pixels(texts, room, box) == ((100, 140.0), (300, 140.0))
     assert edge_pixels(texts, '', (10, 20, 50, 40)) == ((10, 30.0), (50, 30.0))  # names only: the group's box
+
+
+def test_two_signs_moved_together_by_a_correction_become_one():
+    # Run 7: 5.2H13 was started twice (sightings before and after a loop closure 0.7 m apart); corrections then
+    # moved both onto the sign, and two labels 5.2H13 hung 5.5 cm apart.
+    signs = DoorSignMap(FusionConfig())
+    lines = ('Hochschule für Technik FHNW', 'Daniel Weiß')
+    for _ in range(2):
+        signs.add(sighting(15.05, 1.2, room='5.2H13', lines=lines))
+    for _ in range(3):
+        signs.add(sighting(15.80, 1.2, room='5.2H13', lines=lines))
+    assert len(signs.signs) == 2
+    older, newer = signs.signs
+    newer.travel = 20.0
+    older.travel = 2.0
+    moved = signs.correct(Correction(-0.7, 0.0, 0.0, 10.0, 20.0))  # the newer one moves onto the older
+    assert len(signs.signs) == 1 and moved == [older] and older.sightings == 5
+    assert older.x == pytest.approx(15.05 * 0.4 + 15.10 * 0.6, abs=1e-6)
+    assert older.room_counts == {'5.2H13': 5} and older.line_counts[lines[1]] == 5
+    assert [l.text for l in signs.labels()] == ['5.2H13', *lines]
+    # Signs farther apart than the association radius stay two.
+    signs.add(sighting(16.0, 1.2, room='5.2H14'))
+    assert len(signs.signs) == 2

@@ -123,3 +123,20 @@ def test_stored_signs_have_no_anchor():
     assert loaded.signs[0].anchor is None
     signs.forget_travel()
     assert signs.signs[0].anchor is None
+
+
+def test_signs_moved_together_by_their_nodes_merge_and_the_merged_one_follows_its_node():
+    signs = DoorSignMap(FusionConfig())
+    signs.update_graph(PoseGraphNodes(corridor()))
+    first = signs.add(sighting(1.0, 1.2, -math.pi / 2, 102.0))
+    second = signs.add(sighting(1.8, 1.2, -math.pi / 2, 108.0))  # 0.8 m off: started as another sign
+    assert len(signs.signs) == 2
+    # The optimiser pulls node 8 back by 0.8 m: the second sign lands on the first and they merge.
+    pulled = [GraphNode(n.id, n.stamp, n.x - (0.8 if n.id == 8 else 0.0), n.y, n.yaw) for n in corridor()]
+    moved = signs.update_graph(PoseGraphNodes(pulled))
+    assert len(signs.signs) == 1 and moved == [first] and first.sightings == 2
+    assert (first.x, first.y) == pytest.approx((1.0, 1.2), abs=1e-6)
+    assert second not in signs.signs
+    # Anchored anew where it stands now: the same graph again moves nothing.
+    assert signs.update_graph(PoseGraphNodes(pulled)) == []
+    assert (first.x, first.y) == pytest.approx((1.0, 1.2), abs=1e-6)

@@ -130,6 +130,32 @@ class FusedSign:
         lines = self.name_lines(min_support, min_reads, variant_similarity)
         return bool(lines) and self.line_sightings >= reads and all(self.line_counts[l] >= reads for l in lines)
 
+    def absorb(self, other: 'FusedSign') -> None:
+        """Takes another sign's sightings (the same sign, started twice): weighted pose, summed votes."""
+        total = self.weight + other.weight
+        if total <= 0.0:
+            return
+        for name in ('x', 'y', 'z', 'approach_x', 'approach_y'):
+            setattr(self, name, (getattr(self, name) * self.weight + getattr(other, name) * other.weight) / total)
+        self.sin_yaw += other.sin_yaw
+        self.cos_yaw += other.cos_yaw
+        self.weight = total
+        self.sightings += other.sightings
+        self.line_sightings += other.line_sightings
+        self.stamp = max(self.stamp, other.stamp)
+        self.travel = max(self.travel, other.travel)
+        for room, vote in other.room_votes.items():
+            self.room_votes[room] = self.room_votes.get(room, 0.0) + vote
+            self.room_counts[room] = self.room_counts.get(room, 0) + other.room_counts.get(room, 0)
+        for line, count in other.line_counts.items():
+            mine = self.line_counts.get(line, 0)
+            self.line_order[line] = (self.line_order.get(line, 0.0) * mine + other.line_order[line] * count) / \
+                max(1, mine + count)
+            self.line_counts[line] = mine + count
+            self.line_votes[line] = self.line_votes.get(line, 0.0) + other.line_votes.get(line, 0.0)
+        if self.anchor is None:
+            self.anchor = other.anchor
+
     def add(self, s: Sighting) -> None:
         w = max(1e-3, s.confidence)
         total = self.weight + w
@@ -197,7 +223,36 @@ class DoorSignMap:
         if node is not None:
             best.anchor = graph_anchoring.make_anchor(node, (best.x, best.y, best.yaw),
                                                       (best.approach_x, best.approach_y, 0.0))
-        return best
+        return self.merge_close([best])[0]
+
+    def merge_close(self, signs: List[FusedSign]) -> List[FusedSign]:
+        """Merges each of `signs` with any other sign now within the association radius and facing the same way:
+        two signs started apart (SLAM had not yet closed the loop, or a sighting was placed off) and moved together
+        by map corrections are one sign (full-stack run 7: two labels 5.2H13 5.5 cm apart). The older sign (lower
+        id, whose labels the controller may already use) keeps its id. Returns `signs` with merged ones replaced
+        by the sign they went into, without duplicates."""
+        result = []
+        for sign in signs:
+            while sign in self.signs:
+                other = next((o for o in self.signs if o is not sign and
+                              math.hypot(o.x - sign.x, o.y - sign.y) <= self.config.association_radius and
+                              math.cos(o.yaw - sign.yaw) > 0.0), None)
+                if other is None:
+                    break
+                keep, gone = (sign, other) if sign.id < other.id else (other, sign)
+                keep.absorb(gone)
+                self.signs.remove(gone)
+                self._reanchor(keep)
+                sign = keep
+            if sign not in result:
+                result.append(sign)
+        return result
+
+    def _reanchor(self, sign: FusedSign) -> None:
+        """The anchor holds the sign's pose relative to its node: after a merge moved the sign, store it anew."""
+        node = self.graph.same_node(sign.anchor) if (self.graph is not None and sign.anchor is not None) else None
+        sign.anchor = None if node is None else graph_anchoring.make_anchor(
+            node, (sign.x, sign.y, sign.yaw), (sign.approach_x, sign.approach_y, 0.0))
 
     def update_graph(self, graph: graph_anchoring.PoseGraphNodes) -> List[FusedSign]:
         """Takes SLAM's newest nodes; every anchored sign follows its node. Returns the signs that moved."""
@@ -218,7 +273,7 @@ class DoorSignMap:
             norm = math.hypot(sign.sin_yaw, sign.cos_yaw)
             sign.sin_yaw, sign.cos_yaw = norm * math.sin(yaw), norm * math.cos(yaw)
             moved.append(sign)
-        return moved
+        return self.merge_close(moved)
 
     def correct(self, correction) -> List[FusedSign]:
         """Moves every sign by its share of a map correction (map_correction.Correction); returns the moved ones.
@@ -233,7 +288,7 @@ class DoorSignMap:
             norm = math.hypot(sign.sin_yaw, sign.cos_yaw)
             sign.sin_yaw, sign.cos_yaw = norm * math.sin(new_yaw), norm * math.cos(new_yaw)
             moved.append(sign)
-        return moved
+        return self.merge_close(moved)
 
     def forget_travel(self) -> None:
         """Signs loaded from disk belong to a map already optimised: no later correction of this run moves them."""
