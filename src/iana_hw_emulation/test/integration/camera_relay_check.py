@@ -20,12 +20,14 @@ class CameraRelayCheck(unittest.TestCase):
                 with lock:
                     got[kind].append(m)
             return cb
-        rospy.Subscriber('wide_camera/image_raw', Image, keep('image'))
-        rospy.Subscriber('wide_camera/camera_info', CameraInfo, keep('info'))
+        isub = rospy.Subscriber('wide_camera/image_raw', Image, keep('image'))
+        csub = rospy.Subscriber('wide_camera/camera_info', CameraInfo, keep('info'))
         ipub = rospy.Publisher('hil_sim/wide_camera/image_raw', Image, queue_size=10)
         cpub = rospy.Publisher('hil_sim/wide_camera/camera_info', CameraInfo, queue_size=10)
         deadline = rospy.Time.now() + rospy.Duration(20.0)
-        while (ipub.get_num_connections() == 0 or cpub.get_num_connections() == 0) and rospy.Time.now() < deadline:
+        # both directions: the relay's outputs must reach this check too, or the first relayed frame is lost
+        links = (ipub, cpub, isub, csub)
+        while any(x.get_num_connections() == 0 for x in links) and rospy.Time.now() < deadline:
             rospy.sleep(0.1)
         sent = []
         for k in range(5):
