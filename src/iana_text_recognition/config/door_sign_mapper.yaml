@@ -16,6 +16,11 @@ geometry:
   robot_radius: 0.2            # m; Kobuki 0.18 m + margin: the approach pose must be free this far around
   max_edge_depth_step: 0.4     # m; rays through the room number's left/right edges must meet the wall this close to the
                                #   centre's hit: a plate on a far wall cut by a door jamb is dropped (run 6's `5.2I`)
+  min_wall_span: 1.2           # m; the hit must lie on a straight wall run this long (signs hang 0.35 m beside a door on
+                               #   walls of metres): run 7 placed `5.2H12` on the corridor printer's 0.8 m face; 0 = off
+  wall_band: 0.1               # m either side of the fitted wall line in which a wall cell continues the run
+  max_wall_gap: 0.2            # m of the wall line seen free that a run bridges (a lost cell); doors are >= 0.7 m.
+                               #   Unknown cells continue a run (the wall behind furniture is never seen)
 fusion:
   association_radius: 0.6      # m; sightings closer to a sign are that sign (doors are >= 0.9 m apart)
   min_sightings: 2             # readings before a sign becomes labels (one misreading is not a label)
@@ -58,3 +63,5 @@ viewpoints:
                                #   viewpoint at most sign_max_reads (3) times. Each retry costs a detour of ~10-40 s
   retry_after_sec: 10.0        # s after a visit before it is offered again: the controller re-reads a viewpoint only after it
                                #   has left the list, and the exploration gets on meanwhile
+  door_front_depth: 0.8        # m; a gap with something across half its width or more within this depth of the wall face, on
+                               #   either side, is no door: run 7 made 3 detours (~120 s) to a cabinet hiding a partition; 0 = off

@@ -11,7 +11,7 @@ from iana_text_recognition.map_correction import Correction
 from iana_text_recognition.door_sign_fusion import (KIND_NAME_LINE, KIND_ROOM_NUMBER, DoorSignMap, FusionConfig,
                                                     Sighting, find_label, group_texts)
 from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall, edge_pixels,
-                                                      place_sign, quaternion_to_matrix, wall_normal)
+                                                      place_sign, quaternion_to_matrix, wall_normal, wall_span)
 
 
 def corridor(resolution=0.05):
@@ -388,3 +388,82 @@ def test_two_signs_moved_together_by_a_correction_become_one():
     # Signs farther apart than the association radius stay two.
     signs.add(sighting(16.0, 1.2, room='5.2H14'))
     assert len(signs.signs) == 2
+
+
+def _imvs_office_truth():
+    """imvs_office's true grid in world coordinates and its world (iana_sim, a test dependency)."""
+    ground_truth = pytest.importorskip('iana_sim.ground_truth')
+    world_loader = pytest.importorskip('iana_sim.world_loader')
+    world = world_loader.load_world('imvs_office')
+    truth = ground_truth.rasterize_world(world)
+    sx, sy, _ = world.start
+    return GridMap(truth.data, truth.resolution, truth.origin[0] + sx, truth.origin[1] + sy), world
+
+
+def _camera(x, y, yaw):
+    """The zoom camera's optical centre for base_footprint at (x, y, yaw): 0.10 m ahead, 0.55 m up (URDF)."""
+    return np.array([x + 0.10 * math.cos(yaw), y + 0.10 * math.sin(yaw), 0.55])
+
+
+def test_a_ray_that_meets_the_printer_instead_of_the_wall_is_not_placed():
+    # Full-stack run 7: 5.2H12's plate (x 12.15, 1.40 m up the north corridor wall) seen from the south-east over
+    # the printer (x 12.6-13.4, y 7.85-8.45, 1.0 m high, 5 cm in front of the wall): the floor ray met the printer
+    # and four sightings made a sign in mid-corridor, 1.2 m from the plate; GoToLabel(5.2H12) drove there.
+    # Robot poses of the run (true pose at the readings at 1243 s and 2311.5 s, world frame).
+    grid, world = _imvs_office_truth()
+    sign = next(s for s in world.door_signs if s.room == '5.2H12')
+    plate = (sign.x, sign.y, sign.height)
+    for x, y, yaw in ((14.01, 6.90, 2.83), (14.07, 6.38, 2.39)):
+        camera = _camera(x, y, yaw)
+        ray = _ray(camera, plate)
+        without = place_sign(grid, camera, ray, GeometryConfig(min_wall_span=0.0))
+        assert without is not None and math.hypot(without.x - sign.x, without.y - sign.y) > 0.5  # on the printer
+        assert place_sign(grid, camera, ray, GeometryConfig()) is None
+    # The same printer in a SLAM-like map (only the faces the lidar hit are walls; its inside and the wall behind it
+    # unknown): still no wall, and 5.2H12 seen from in front of it still hangs on the wall.
+    slam = grid.data.copy()
+    c0, r0 = grid.to_cell(12.62, 7.87)
+    c1, r1 = grid.to_cell(13.38, 8.55)
+    slam[r0 + 1:r1 + 1, c0 + 1:c1] = -1
+    slam_grid = GridMap(slam, grid.resolution, grid.origin_x, grid.origin_y)
+    camera = _camera(14.07, 6.38, 2.39)
+    assert place_sign(slam_grid, camera, _ray(camera, plate), GeometryConfig()) is None
+    camera = _camera(sign.x, sign.y - 1.5, math.pi / 2)
+    placement = place_sign(slam_grid, camera, _ray(camera, plate), GeometryConfig())
+    assert placement is not None and math.hypot(placement.x - sign.x, placement.y - sign.y) < 0.1
+
+
+def test_every_imvs_office_sign_hangs_on_a_long_enough_wall():
+    # The wall check must not cost a true sign: each plate seen head-on and 25 deg off from 1.5 m is placed.
+    grid, world = _imvs_office_truth()
+    for sign in world.door_signs:
+        plate = (sign.x, sign.y, sign.height)
+        for off in (-0.44, 0.0, 0.44):
+            angle = sign.yaw + off
+            x, y = sign.x + 1.5 * math.cos(angle), sign.y + 1.5 * math.sin(angle)
+            camera = _camera(x, y, math.atan2(sign.y - y, sign.x - x))
+            placement = place_sign(grid, camera, _ray(camera, plate), GeometryConfig())
+            assert placement is not None, (sign.room, off)
+            assert math.hypot(placement.x - sign.x, placement.y - sign.y) < 0.1, (sign.room, off)
+
+
+def test_wall_span_bridges_unknown_and_one_missing_cell_but_not_a_door():
+    grid = corridor()          # wall y = 4 from x -1 to 11
+    config = GeometryConfig()
+    assert wall_span(grid, 5.0, 3.97, -math.pi / 2, config) >= config.min_wall_span
+    data = grid.data.copy()
+    col, row = grid.to_cell(5.3, 4.0)
+    data[row, col] = 0                        # one cell missing: bridged
+    data[:, grid.to_cell(4.0, 0)[0]:grid.to_cell(4.4, 0)[0]] = -1   # 0.4 m never seen: bridged
+    holed = GridMap(data, grid.resolution, grid.origin_x, grid.origin_y)
+    assert wall_span(holed, 5.0, 3.97, -math.pi / 2, config) >= config.min_wall_span
+    # Doors (seen free) 0.6 m to the left and 0.5 m to the right of the hit: a 1.1 m piece of wall.
+    data = grid.data.copy()
+    data[:, grid.to_cell(3.4, 0)[0]:grid.to_cell(4.4, 0)[0]] = 0
+    data[:, grid.to_cell(5.5, 0)[0]:grid.to_cell(6.5, 0)[0]] = 0
+    short = GridMap(data, grid.resolution, grid.origin_x, grid.origin_y)
+    assert wall_span(short, 5.0, 3.97, -math.pi / 2, config) == pytest.approx(1.1, abs=0.06)
+    camera = np.array([5.0, 2.0, 0.55])
+    ray = _ray(camera, (5.0, 4.0, 1.4))
+    assert place_sign(short, camera, ray, config) is None
+    assert place_sign(short, camera, ray, GeometryConfig(min_wall_span=1.0)) is not None

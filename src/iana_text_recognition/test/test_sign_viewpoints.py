@@ -196,3 +196,30 @@ def test_a_door_whose_corridor_side_was_visited_gets_no_room_side_viewpoints():
     assert all(v in pending(corridor, visited, [], config, now=100.0) for v in corridor if v.yaw > 0.0)
     # both_sides: signs on both faces, both are read.
     assert len(pending(room, visited, [], ViewpointConfig(both_sides=True), now=100.0)) == 4
+
+
+def test_a_cabinet_hiding_a_piece_of_wall_is_no_door():
+    # Full-stack run 7: a cabinet (x 17.3-17.8, y 4.2-5.4 in imvs_office's room 5.2C, 0.2 m in front of the
+    # partition x = 18) hid 1.2 m of the partition; SLAM's map showed that piece as a gap seen free (through the
+    # slot behind the cabinet), and the robot made 3 detours (~120 s) to look at the cabinet. In the map here: the
+    # partition behind it free, the cabinet's inside unknown, its faces walls.
+    ground_truth = pytest.importorskip('iana_sim.ground_truth')
+    world_loader = pytest.importorskip('iana_sim.world_loader')
+    world = world_loader.load_world('imvs_office')
+    truth = ground_truth.rasterize_world(world)
+    sx, sy, _ = world.start
+    grid = GridMap(truth.data.copy(), truth.resolution, truth.origin[0] + sx, truth.origin[1] + sy)
+    c0, r0 = grid.to_cell(17.3, 4.2)
+    c1, r1 = grid.to_cell(17.8, 5.4)
+    grid.data[r0 + 1:r1, c0 + 1:c1] = -1                    # cabinet inside
+    w0, _ = grid.to_cell(17.82, 0)
+    w1, _ = grid.to_cell(18.2, 0)
+    grid.data[r0 + 1:r1, w0:w1] = 0                         # the partition behind it, seen free through the slot
+
+    def at_cabinet(found):
+        return [v for v in found if abs(v.door_x - 18.0) < 0.3 and 4.2 < v.door_y < 5.4]
+
+    assert at_cabinet(find_viewpoints(grid, ViewpointConfig(door_front_depth=0.0)))  # the old rule: a door
+    found = find_viewpoints(grid, ViewpointConfig())
+    assert not at_cabinet(found)
+    assert len(found) == 2 * len(world.door_signs)          # every real door still has its two viewpoints

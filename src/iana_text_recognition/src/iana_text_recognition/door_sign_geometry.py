@@ -75,6 +75,14 @@ class GeometryConfig:
     # the near wall (the map's jamb is a cell or two wide), its other edge the far wall (full-stack run 6: 5.2H10's
     # cut plate read `5.2I` from inside room 5.2A and placed on 5.2A's wall, outvoting 5.2A's own reading).
     max_edge_depth_step: float = 0.4   # m; a whole plate at 60 deg off its normal spans ~0.15 m in depth
+    # A sign hangs on a wall: the hit must lie on a straight run of wall at least this long (along the fitted wall,
+    # within wall_band of it; unknown cells continue a run, a stretch of seen non-wall longer than max_wall_gap ends
+    # it). A ray that meets furniture instead (the plate above it) is not placed: full-stack run 7 put a `5.2H12`
+    # sign in mid-corridor on the printer's 0.8 m front face (imvs_office; the plate at 1.40 m above the 1.0 m box).
+    # Door signs hang beside the door, 0.35 m from the jamb, on walls of metres; 0 = no check.
+    min_wall_span: float = 1.2         # m
+    wall_band: float = 0.1             # m either side of the fitted wall line (SLAM walls are 1-3 cells thick)
+    max_wall_gap: float = 0.2          # m of seen non-wall a run bridges (a missing cell or two); doors are >= 0.7 m
 
 
 @dataclass(frozen=True)
@@ -144,6 +152,43 @@ def wall_normal(grid: GridMap, x: float, y: float, towards: Tuple[float, float],
     return math.atan2(normal[1], normal[0])
 
 
+def wall_span(grid: GridMap, x: float, y: float, yaw: float, config: GeometryConfig) -> float:
+    """Length [m] of the straight wall run through the hit (x, y) whose outward normal is `yaw`, counted up to
+    config.min_wall_span on each side: it goes on while a wall cell is within config.wall_band of the wall line
+    or the line is not seen (unknown), and ends after more than config.max_wall_gap of the line seen non-wall
+    (free or below the occupied threshold: a door, the corridor beside furniture) or at the map's edge."""
+    along = (-math.sin(yaw), math.cos(yaw))
+    inward = (-math.cos(yaw), -math.sin(yaw))
+    step = grid.resolution / 2.0
+    # The hit is the wall's near face (half a march step in front of it). Wall cells anywhere in the band count;
+    # a gap needs the wall line itself (the first cell behind the face) seen non-wall: behind furniture the wall
+    # line is unknown while the room beyond it is free.
+    band = np.arange(-config.wall_band, config.wall_band + grid.resolution + 1e-9, step)
+    line = np.arange(0.0, grid.resolution + 1e-9, step)
+    steps = int(math.ceil(config.min_wall_span / step - 1e-9))
+    total = 0.0
+    for side in (1.0, -1.0):
+        reach = 0.0
+        for i in range(1, steps + 1):
+            s = i * step
+            px, py = x + side * s * along[0], y + side * s * along[1]
+
+            def values(depths):
+                return [grid.value(*grid.to_cell(px + d * inward[0], py + d * inward[1])) for d in depths]
+
+            around = [v for v in values(band) if v is not None]
+            if not around:
+                break  # off the map
+            on_line = [v for v in values(line) if v is not None]
+            gap = bool(on_line) and all(0 <= v < config.occupied_threshold for v in on_line)
+            if any(v >= config.occupied_threshold for v in around) or not gap:
+                reach = s
+            elif s - reach > config.max_wall_gap:
+                break
+        total += reach
+    return total
+
+
 def _free_around(grid: GridMap, x: float, y: float, radius: float, config: GeometryConfig) -> bool:
     col0, row0 = grid.to_cell(x, y)
     reach = int(math.ceil(radius / grid.resolution))
@@ -176,7 +221,8 @@ def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequenc
 
     edge_rays: rays (map frame) through the text's left and right edges; None if any of them meets no wall or
     one farther or nearer than config.max_edge_depth_step from the centre's hit (the text is cut by an
-    occluding edge, or the centre ray missed the sign's wall)."""
+    occluding edge, or the centre ray missed the sign's wall). None too if the hit is not on a straight wall run
+    of config.min_wall_span (wall_span)."""
     px, py, pz = camera_position
     rx, ry, rz = ray_map
     horizontal = math.hypot(rx, ry)
@@ -196,6 +242,8 @@ def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequenc
     yaw = wall_normal(grid, x, y, (px, py), config)
     if yaw is None:
         return None
+    if config.min_wall_span > 0 and wall_span(grid, x, y, yaw, config) < config.min_wall_span:
+        return None  # furniture or an isolated blob, not a wall a sign hangs on
     d = config.approach_distance
     while d >= config.min_approach_distance:
         ax, ay = x + d * math.cos(yaw), y + d * math.sin(yaw)

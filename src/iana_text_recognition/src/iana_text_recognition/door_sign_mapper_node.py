@@ -24,6 +24,7 @@ from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, edge_pixe
                                  view_angle, yaw_to_quaternion)
 from .graph_anchoring import GraphNode, PoseGraphNodes as GraphNodes
 from .map_correction import CorrectionConfig, CorrectionTracker
+from .mapper_config import checked_config
 from .sign_viewpoints import ViewpointConfig, find_viewpoints, pending
 
 
@@ -51,12 +52,7 @@ def _yaw(q):
 
 
 def _config(cls, values):
-    """A frozen config dataclass from a parameter dict; unknown keys are an error (typos must not pass silently)."""
-    defaults = cls()
-    unknown = set(values) - set(defaults.__dataclass_fields__)
-    if unknown:
-        raise ValueError('unknown %s parameters: %s' % (cls.__name__, sorted(unknown)))
-    return cls(**{k: type(getattr(defaults, k))(v) for k, v in values.items()})
+    return checked_config(cls, values, lambda text: rospy.logerr('door_sign_mapper: %s' % text))
 
 
 _TF_ERRORS = (tf2_ros.LookupException, tf2_ros.ExtrapolationException, tf2_ros.ConnectivityException,

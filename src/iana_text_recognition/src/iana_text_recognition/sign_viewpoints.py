@@ -40,6 +40,11 @@ class ViewpointConfig:
     done_radius: float = 0.5         # m; viewpoints this close to a visited one, or aiming this close to a read sign, are dropped
     max_visits: int = 3              # visits of a viewpoint whose sign is not settled (1 = never again; the controller reads one at most 3 times)
     retry_after_sec: float = 10.0    # s after a visit before such a viewpoint is offered again (the list must change for the controller)
+    # A door is walked through: on neither side may something stand across the gap within this depth of the wall
+    # face (occupied cells in half of its width or more). Furniture against a wall hides the wall behind it, and the
+    # hidden piece looked like a door gap: full-stack run 7 made 3 detours (~120 s) to a cabinet in front of a
+    # room's partition. 0 = no check.
+    door_front_depth: float = 0.8    # m in front of the wall face (a cabinet 0.5 m deep, 0.2 m off the wall)
 
 
 @dataclass(frozen=True)
@@ -164,6 +169,21 @@ def _door_gaps(image: np.ndarray, runs: Sequence[_Run], config: ViewpointConfig,
     return gaps
 
 
+def _front_blocked(image: np.ndarray, a: _Run, b: _Run, side: int, face: float, config: ViewpointConfig,
+                   resolution: float) -> bool:
+    """Something stands across the gap between runs a and b: on `side`, within door_front_depth of the wall face,
+    at least half of the gap's columns hold an occupied cell (a person in a door blocks less than half of it)."""
+    depth = int(round(config.door_front_depth / resolution))
+    if depth <= 0:
+        return False
+    start = int(math.floor(face + 0.5)) if side > 0 else int(math.floor(face - 0.5)) - depth + 1
+    strip = image[max(0, start):max(0, start + depth), a.x1 + 1:b.x0]
+    if strip.size == 0:
+        return False
+    blocked = np.count_nonzero((strip == OCCUPIED).any(axis=0))
+    return blocked >= 0.5 * strip.shape[1]
+
+
 def _viewpoints_in(image: np.ndarray, clearance: np.ndarray, config: ViewpointConfig, resolution: float):
     """Viewpoints in aligned pixel coordinates (x, y, facing_x, facing_y, target x, y, door x, y)."""
     out = []
@@ -188,6 +208,8 @@ def _viewpoints_in(image: np.ndarray, clearance: np.ndarray, config: ViewpointCo
             row = int(round(face + side * config.reading_distance / resolution))
             run = _free_run(image, row, int(round(door_x)), +1, probe) + _free_run(image, row, int(round(door_x)), -1, probe)
             sides.append((run, side, face))
+        if any(_front_blocked(image, a, b, side, face, config, resolution) for _, side, face in sides):
+            continue  # furniture hides a piece of wall: no door
         sides.sort(reverse=True)
         if not config.both_sides:
             sides = sides[:1]
