@@ -3,6 +3,8 @@ labels_path: ''                # JSON, written atomically; '' = $ROS_HOME/iana_d
 map_frame: map                 # used until the first map message brings its own frame_id
 min_confidence: 0.5            # 0..1; texts below are ignored (same cut as the reader)
 tf_timeout_sec: 0.3            # s to wait for map -> zoom_camera_optical_frame at the image stamp
+image_edge_margin_px: 4.0      # px; a room number this close to the image's left/right edge may be cut (`5.2H` of 5.2H12):
+                               #   not placed. Runs 5-7: 11 of 27 room numbers read there wrong, 21 of 451 elsewhere
 geometry:
   occupied_threshold: 65       # percent; cells at or above are walls (map_server's 0.65)
   max_range: 5.0               # m along the floor; farther signs are unreadable with the zoom lens

@@ -11,7 +11,8 @@ from iana_text_recognition.map_correction import Correction
 from iana_text_recognition.door_sign_fusion import (KIND_NAME_LINE, KIND_ROOM_NUMBER, DoorSignMap, FusionConfig,
                                                     Sighting, find_label, group_texts)
 from iana_text_recognition.door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cast_to_wall, edge_pixels,
-                                                      place_sign, quaternion_to_matrix, wall_normal, wall_span)
+                                                      cut_by_image_edge, place_sign, quaternion_to_matrix, wall_normal,
+                                                      wall_span)
 
 
 def corridor(resolution=0.05):
@@ -467,3 +468,20 @@ def test_wall_span_bridges_unknown_and_one_missing_cell_but_not_a_door():
     ray = _ray(camera, (5.0, 4.0, 1.4))
     assert place_sign(short, camera, ray, config) is None
     assert place_sign(short, camera, ray, GeometryConfig(min_wall_span=1.0)) is not None
+
+
+def test_a_room_number_at_the_image_edge_is_cut_maybe_and_not_placed():
+    # Full-stack run 7: `5.2H` read twice with its box ending at the 1280 px frame's right edge (u 1255-1280 and
+    # 1223-1280): 5.2H12's plate, cut by the frame. Name lines elsewhere do not matter; the room number's box does.
+    cut = [(KIND_ROOM_NUMBER, '5.2H', (1223, 424, 1280, 526), 0.95),
+           (KIND_NAME_LINE, 'Hochschule für Technik FHNW', (1000, 540, 1200, 560), 0.9)]
+    assert cut_by_image_edge(cut, '5.2H', (1000, 424, 1280, 560), 1280, 4)
+    left = [(KIND_ROOM_NUMBER, '5.2C', (2, 300, 90, 340), 0.95)]
+    assert cut_by_image_edge(left, '5.2C', (2, 300, 90, 340), 1280, 4)
+    whole = [(KIND_ROOM_NUMBER, '5.2H12', (848, 526, 974, 573), 0.99),
+             (KIND_NAME_LINE, 'Prof. Dr. Anna Müller', (840, 590, 1279, 610), 0.9)]  # a line running out: kept
+    assert not cut_by_image_edge(whole, '5.2H12', (840, 526, 1279, 610), 1280, 4)
+    assert not cut_by_image_edge(cut, '5.2H', (1000, 424, 1280, 560), 0, 4)  # width unknown
+    # Name lines only: the group's box counts.
+    lines = [(KIND_NAME_LINE, 'Küche', (1270, 500, 1279, 520), 0.9)]
+    assert cut_by_image_edge(lines, '', (1270, 500, 1279, 520), 1280, 4)

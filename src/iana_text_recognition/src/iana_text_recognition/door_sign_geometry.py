@@ -215,6 +215,16 @@ def edge_pixels(texts, room: str, box) -> Tuple[Tuple[float, float], Tuple[float
     return (box[0], middle), (box[2], middle)
 
 
+def cut_by_image_edge(texts, room: str, box, image_width: int, margin_px: float) -> bool:
+    """The group's room number (its box when it has none) reaches within margin_px of the image's left or right
+    edge: the plate may go on beyond it. In the bags of full-stack runs 5-7, 11 of 27 room numbers read there were
+    wrong (`5.2H` for a cut `5.2H12`), against 21 of 451 elsewhere. image_width 0 = unknown, never cut."""
+    if image_width <= 0 or margin_px < 0:
+        return False
+    (left, _), (right, _) = edge_pixels(texts, room, box)
+    return left <= margin_px or right >= image_width - 1 - margin_px
+
+
 def place_sign(grid: GridMap, camera_position: Sequence[float], ray_map: Sequence[float],
                config: GeometryConfig, edge_rays: Sequence[Sequence[float]] = ()) -> Optional[SignPlacement]:
     """Sign pose and approach pose from the camera position and the sign's ray, both in the map frame.

@@ -20,8 +20,8 @@ from iana_msgs.msg import DoorSign, MapLabel, MapLabels, PoseGraphNodes, TextsIn
 
 from . import label_store
 from .door_sign_fusion import DoorSignMap, FusionConfig, Sighting, group_texts
-from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, edge_pixels, place_sign, quaternion_to_matrix,
-                                 view_angle, yaw_to_quaternion)
+from .door_sign_geometry import (CameraModel, GeometryConfig, GridMap, cut_by_image_edge, edge_pixels, place_sign,
+                                 quaternion_to_matrix, view_angle, yaw_to_quaternion)
 from .graph_anchoring import GraphNode, PoseGraphNodes as GraphNodes
 from .map_correction import CorrectionConfig, CorrectionTracker
 from .mapper_config import checked_config
@@ -70,6 +70,10 @@ class DoorSignMapperNode:
         self.base_frame = p.get('base_frame', 'base_footprint')
         self.viewpoint_interval = float(p.get('viewpoint_interval_sec', 2.0))
         self.min_confidence = float(p.get('min_confidence', 0.5))
+        self.edge_margin = float(p.get('image_edge_margin_px', 4.0))
+        if not np.isfinite(self.edge_margin):
+            rospy.logerr('door_sign_mapper: image_edge_margin_px must be finite; using 4')
+            self.edge_margin = 4.0
         self.tf_timeout = rospy.Duration(float(p.get('tf_timeout_sec', 0.3)))
         default_path = os.path.join(os.environ.get('ROS_HOME', os.path.expanduser('~/.ros')), 'iana_door_signs.json')
         self.path = os.path.expandvars(p.get('labels_path', '') or default_path)
@@ -254,6 +258,9 @@ class DoorSignMapperNode:
         position = np.array([t.x, t.y, t.z])
         changed = []
         for room, lines, box, confidence in groups:
+            if cut_by_image_edge(texts, room, box, message.image_width, self.edge_margin):
+                rospy.logdebug('door_sign_mapper: %r at the image edge: the plate may be cut', room or lines)
+                continue
             ray = rotation @ camera.ray((box[0] + box[2]) / 2.0, (box[1] + box[3]) / 2.0)
             edges = [rotation @ camera.ray(u, v) for u, v in edge_pixels(texts, room, box)]
             placement = place_sign(grid, position, ray, self.geometry, edges)
