@@ -29,6 +29,10 @@ selection:
   start_weight: 0.0              # per m of the goal's distance from the start (0: off). 0.5 finished imvs_office's
                                  # rooms next to the start first (4 of 7 runs had left 1-3 of them for the end, 74-87 %)
                                  # but then ran out of time before the two farthest rooms: 81.2 % (one run, session 5)
+  room_bonus: 3.0                # taken off a frontier whose goal lies in the robot's room (door_clearance): a room
+                                 # entered is finished before a corridor frontier up to 3 m nearer; imvs_office left
+                                 # corners of entered rooms for the end of most session-7 runs. Not for window
+                                 # frontiers (with it, one run spent 90 s and 2 bumper presses at a room's south glass)
 complete_confirmations: 5       # updates (1 s each) without a frontier before COMPLETE: spans two 2 s SLAM map updates
 max_goal_failures: 2             # failures of one goal area (blacklist_radius) before it is given up for the run
 max_goal_cost: 99                # move_base global costmap value (0..100): 99 inscribed, 100 lethal; no goal there
@@ -73,4 +77,10 @@ last_look: true                  # before COMPLETE, frontiers the seen-through r
                                  # visited frontier that is no window gets one probe: a goal on the cell next to it
                                  # (costmap only, no clearances), reached within probe_reached_radius, then a
                                  # look-around drive (the random explorer goes straight on first: into the doorway)
+door_clearance: 0.65             # m: gaps narrower than 1.3 m between occupied cells are doors that split the free space
+                                 # into rooms (room_bonus); offline on a session-7 imvs_office map: 10 rooms + the
+                                 # corridor (two rooms with wider openings join it); 0.55 joined every room through its door
+resume_memory: 600.0             # s: an exploration preempted (the controller reads a door sign) and resumed within
+                                 # this time keeps its visited/given-up areas and viewpoints (full-stack run 7: 25
+                                 # restarts, each revisiting the window frontiers); 0: always start afresh
 probe_reached_radius: 0.15       # m (houseexpo: the west door's frontier was visited from a goal 0.4 m before it)

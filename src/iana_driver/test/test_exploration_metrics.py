@@ -106,3 +106,20 @@ def test_pictures_are_written(tmp_path):
     curves = str(tmp_path / "curves.png")
     plot_curves(curves, "t", [("frontier", (255, 0, 0), [(0, 0), (10, 50), (20, 96)])], "t [s]", hlines=(95,))
     assert cv2.imread(curves) is not None
+
+
+def test_wall_tolerant_coverage_accepts_the_other_side_of_a_wall_and_nothing_else():
+    truth = room()
+    meter = CoverageMeter(truth, (0.0, 0.0))
+    explored = Grid(truth.data.copy(), 0.05, -0.5, -1.0)
+    assert meter.coverage(explored) == 1.0 and meter.coverage_wall_tolerant(explored) == 1.0
+    explored.data[:, 29] = 100              # the wall at column 30 drawn on both sides of its line
+    strict, tolerant = meter.coverage(explored), meter.coverage_wall_tolerant(explored)
+    assert math.isclose(strict, 1.0 - 38 / (38 * 29))
+    assert tolerant == 1.0
+    explored.data[:, 28] = 100              # two cells off the wall: wrong (but its end cells touch the outer walls)
+    assert math.isclose(meter.coverage_wall_tolerant(explored), 1.0 - 36 / (38 * 29))
+    explored.data[:, 29] = -1               # beside the wall but unknown: not mapped, in neither figure
+    assert math.isclose(meter.coverage(explored), 1.0 - 76 / (38 * 29))
+    assert math.isclose(meter.coverage_wall_tolerant(explored), 1.0 - 74 / (38 * 29))
+    assert meter.coverage_wall_tolerant(None) == 0.0

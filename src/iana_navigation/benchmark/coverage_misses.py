@@ -3,7 +3,8 @@
 map (<world>_<strategy>_slam_map.npz), split into the cells within 0.1 m of a true obstacle (SLAM draws walls
 thicker than they are) and, of the rest, the cells within `band` m of the building's outer bounding box (the
 glass facades: SLAM drops beams without a return, so what lies between a desk or the robot and the glass is
-never marked free), and the remainder. No ROS needed.
+never marked free), and the remainder; with the wall-tolerant coverage beside the strict one (CoverageMeter). No
+ROS needed.
 Usage: coverage_misses.py <world name or yaml> <slam_map.npz>... [--band 1.5]
 """
 import argparse
@@ -41,11 +42,12 @@ def main():
         z = np.load(path)
         explored = Grid(z["data"].astype(np.int16), float(z["resolution"]), float(z["origin"][0]), float(z["origin"][1]))
         missed = ~meter.known_free(explored)
-        print("%s: coverage %.1f %%, missed %.1f m2 = %.1f within 0.1 m of a true obstacle + %.1f in the %.1f m "
-              "facade band + %.1f elsewhere" % (
+        print("%s: coverage %.2f %% (wall-tolerant %.2f %%), missed %.1f m2 = %.1f within 0.1 m of a true obstacle + %.1f in the %.1f m "
+              "facade band + %.1f elsewhere; wall-side cells mapped occupied %.1f m2" % (
                   os.path.basename(os.path.dirname(os.path.abspath(path))) + "/" + os.path.basename(path),
-                  100.0 * meter.coverage(explored), missed.sum() * cell, (missed & at_wall).sum() * cell,
-                  (missed & ~at_wall & in_band).sum() * cell, a.band, (missed & ~at_wall & ~in_band).sum() * cell))
+                  100.0 * meter.coverage(explored), 100.0 * meter.coverage_wall_tolerant(explored), missed.sum() * cell, (missed & at_wall).sum() * cell,
+                  (missed & ~at_wall & in_band).sum() * cell, a.band, (missed & ~at_wall & ~in_band).sum() * cell,
+                  (meter.known_occupied(explored) & meter.wall_side()).sum() * cell))
 
 
 if __name__ == "__main__":

@@ -103,6 +103,11 @@ class Recorder:
             meter, explored = self.meter, self.map
         return meter.coverage(explored) if meter is not None else 0.0
 
+    def coverage_wall_tolerant(self):
+        with self.lock:
+            meter, explored = self.meter, self.map
+        return meter.coverage_wall_tolerant(explored) if meter is not None else 0.0
+
 
 def wait_for_master(timeout=60.0):
     """roslaunch starts the master in the background: rospy.init_node fails if it is not up yet."""
@@ -146,11 +151,12 @@ def main():
     def sim_elapsed():
         with rec.lock:
             return (rec.stamp if rec.stamp is not None else rospy.Time.now().to_sec()) - t0
-    curve = []
+    curve, tolerant_curve = [], []
     while not rospy.is_shutdown():
         t = sim_elapsed()
         c = rec.coverage()
         curve.append((round(t, 2), round(100 * c, 2), round(rec.path.length, 2)))
+        tolerant_curve.append((round(t, 2), round(100 * rec.coverage_wall_tolerant(), 2), round(rec.path.length, 2)))
         print("CURVE %.1f %.1f %.1f" % curve[-1])
         sys.stdout.flush()
         if client.wait_for_result(rospy.Duration(sample_period)):
@@ -164,6 +170,8 @@ def main():
     rospy.sleep(2.5)                         # SLAM publishes the map every 2 s: take the final one
     final = rec.coverage()
     curve.append((round(t_end, 2), round(100 * final, 2), round(rec.path.length, 2)))
+    final_tolerant = rec.coverage_wall_tolerant()
+    tolerant_curve.append((round(t_end, 2), round(100 * final_tolerant, 2), round(rec.path.length, 2)))
     cpu, wall = stack_cpu_seconds() - cpu0, time.monotonic() - wall0
     state, res = client.get_state(), client.get_result()
     with rec.lock:
@@ -174,6 +182,9 @@ def main():
             "error_code": res.error_code if res else None, "text": client.get_goal_status_text(),
             "t_end": t_end, "coverage": 100 * final, "reachable_area_m2": meter.area,
             "t_90": first_time_reaching(curve, 90.0), "t_95": first_time_reaching(curve, 95.0),
+            # second figure beside the strict one: wall-side cells mapped occupied count (CoverageMeter)
+            "coverage_wall_tolerant": 100 * final_tolerant,
+            "t_95_wall_tolerant": first_time_reaching(tolerant_curve, 95.0), "curve_wall_tolerant": tolerant_curve,
             "path_m": rec.path.length, "distance_feedback_m": feedback["distance"],
             "contacts": rec.contacts.count, "contact_events": rec.contacts.events,
             "min_gap_m": rec.contacts.min_gap, "bumper_presses": rec.bumper_presses,
@@ -188,9 +199,10 @@ def main():
     with open(tmp, "w") as f:
         json.dump(figures, f, indent=1)
     os.replace(tmp, out + ".json")
-    print("RESULT world=%s strategy=%s state=%d code=%s t=%.1f coverage=%.1f t95=%s path=%.1f contacts=%d "
-          "bumper=%d stuck=%.1f cpu=%.0f wall=%.0f text=%r" % (
+    print("RESULT world=%s strategy=%s state=%d code=%s t=%.1f coverage=%.1f t95=%s wall_tolerant=%.1f t95_tol=%s "
+          "path=%.1f contacts=%d bumper=%d stuck=%.1f cpu=%.0f wall=%.0f text=%r" % (
               world, strategy, state, figures["error_code"], t_end, figures["coverage"], figures["t_95"],
+              figures["coverage_wall_tolerant"], figures["t_95_wall_tolerant"],
               figures["path_m"], figures["contacts"], figures["bumper_presses"], figures["longest_stuck_s"],
               cpu, wall, figures["text"]))
     sys.stdout.flush()

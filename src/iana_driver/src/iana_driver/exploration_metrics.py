@@ -21,6 +21,7 @@ class CoverageMeter:
         self._xs = truth.origin_x + (cols + 0.5) * truth.resolution
         self._ys = truth.origin_y + (rows + 0.5) * truth.resolution
         self.area = rows.size * truth.resolution ** 2      # m^2 of reachable free ground truth
+        self._beside_wall = None
 
     def known_free(self, explored):
         """Boolean per reachable truth cell (in np.nonzero(mask) order): free in explored."""
@@ -36,6 +37,36 @@ class CoverageMeter:
         if self._xs.size == 0 or explored is None:
             return 0.0
         return float(self.known_free(explored).sum()) / self._xs.size
+
+    def wall_side(self):
+        """Boolean per reachable truth cell: one of its 8 neighbours is a true obstacle (computed once)."""
+        if self._beside_wall is None:
+            occupied = (self.truth.data >= self.occupied_threshold).astype(np.uint8)
+            near = cv2.dilate(occupied, np.ones((3, 3), np.uint8)).astype(bool)
+            self._beside_wall = near[self.mask]
+        return self._beside_wall
+
+    def known_occupied(self, explored):
+        """Boolean per reachable truth cell: occupied in explored."""
+        ec = np.floor((self._xs - explored.origin_x) / explored.resolution).astype(int)
+        er = np.floor((self._ys - explored.origin_y) / explored.resolution).astype(int)
+        inside = (er >= 0) & (er < explored.height) & (ec >= 0) & (ec < explored.width)
+        values = np.full(self._xs.size, -1, dtype=np.int16)
+        values[inside] = explored.data[er[inside], ec[inside]]
+        return values >= self.occupied_threshold
+
+    def coverage_wall_tolerant(self, explored):
+        """Like coverage, but a truth free cell beside a true obstacle (8-neighbour) that explored marks occupied
+        counts as correct as well.
+
+        The simulator's walls have no thickness and lie on cell edges: the ground truth rasterises each into the
+        cells on one side, SLAM's hits fall on both sides of the line and mark both, so the strict figure counts a
+        wall drawn correctly to the map's resolution as a missing row of free cells along every wall (slam_eval's
+        occupied precision allows the same one cell). Always reported beside the strict figure, never instead."""
+        if self._xs.size == 0 or explored is None:
+            return 0.0
+        ok = self.known_free(explored) | (self.known_occupied(explored) & self.wall_side())
+        return float(ok.sum()) / self._xs.size
 
 
 class PathLength:

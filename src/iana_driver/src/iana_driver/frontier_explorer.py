@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from iana_driver.frontiers import (blocked_by_costmap, detect_frontiers, keep_window_goals_clear, mark_window_frontiers,
                                    solid_unknown)
 from iana_driver.grid import dilate
+from iana_driver.rooms import mark_room_frontiers
 from iana_driver.selection import Blacklist, SelectionConfig, is_current, select_frontier
 
 GOAL, RANDOM, COMPLETE, STUCK, WAIT = "goal", "random", "complete", "stuck", "wait"
@@ -60,6 +61,8 @@ class FrontierExplorerConfig:
     window_margin: float = 1.2        # m from the occupied cells' bounding box: a frontier there may be a window
     window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
     window_room_area: float = 3.0     # m^2: less unknown than this there, and it is a window (selection penalty)
+    door_clearance: float = 0.65      # m: gaps narrower than twice this are doors between rooms (selection.room_bonus)
+    resume_memory: float = 600.0      # s: an exploration preempted less long ago resumes with its memory (0: never)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
 
     def validate(self):
@@ -69,7 +72,7 @@ class FrontierExplorerConfig:
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
                   "goal_unknown_clearance", "window_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
                   "probe_reached_radius",
-                  "window_margin", "window_radius", "window_room_area"):
+                  "window_margin", "window_radius", "window_room_area", "door_clearance", "resume_memory"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -140,6 +143,31 @@ class FrontierExplorer:
         self.probed = Blacklist(config.blacklist_radius)  # centroids of visited frontiers already probed
         self._probe_goal = None         # (x, y) of the running probe
         self.probes = 0
+        self.paused_at = None           # s, when the exploration was preempted (pause), None while it runs
+
+    def pause(self, now):
+        """The exploration was preempted (the controller reads a door sign, say) and may resume later."""
+        self.paused_at = now
+
+    def resumable(self, now):
+        """True while a paused exploration may continue with what it learnt (resume()).
+
+        In the full stack the controller interrupts the exploration for every door sign (run 7: 25 times in
+        2500 s); each restart forgot the visited frontiers (glass), the given-up areas and the trail of viewpoints,
+        so the same window frontiers were visited again and again and the exploration never finished."""
+        return self.paused_at is not None and 0 <= now - self.paused_at <= self.cfg.resume_memory
+
+    def resume(self, now):
+        """Continue after pause(): the memory of the map (visited, failed and given-up areas, probes, the trail)
+        stays; what belonged to the interrupted drive (goal, progress and stuck timers, fallbacks, the blacklist,
+        which random drives forget as well) starts afresh, since the robot was driven elsewhere meanwhile."""
+        self.paused_at = None
+        self.goal = self.goal_centroid = self._probe_goal = None
+        self._best_distance, self._progress_time, self._stay = None, None, None
+        self.fallbacks = self.escapes = self._empty_updates = 0
+        self._bump_escape = self._escaping_bump = self._look_around = False
+        self.blacklist.clear()
+        self._now = now
 
     def _stuck(self, pose, now):
         """True once the robot has stayed within stuck_radius for stuck_timeout s (then the stay restarts)."""
@@ -244,7 +272,12 @@ class FrontierExplorer:
             mark_window_frontiers(grid, found, self.cfg.occupied_threshold, self.cfg.window_margin,
                                   self.cfg.window_radius, self.cfg.window_room_area)
             found = self._window_goals_clear(grid, found, reach, blocked)
+        self._mark_room(grid, found, pose)
         return found
+
+    def _mark_room(self, grid, frontiers, pose):
+        if self.cfg.selection.room_bonus > 0 and frontiers:
+            mark_room_frontiers(grid, frontiers, pose[:2], self.cfg.occupied_threshold, self.cfg.door_clearance)
 
     def _window_goals_clear(self, grid, frontiers, reach, blocked):
         if self.cfg.window_unknown_clearance <= self.cfg.goal_unknown_clearance:
@@ -335,6 +368,7 @@ class FrontierExplorer:
                                   self.cfg.window_radius, self.cfg.window_room_area)
             # their goals 0.3 m from the unknown were 0.3 m from the unseen glass: 6 contacts in 3 imvs_office runs
             frontiers = self._window_goals_clear(grid, frontiers, reach, blocked)
+        self._mark_room(grid, frontiers, pose)
         self.frontiers = frontiers
         if self._bump_escape:
             self._bump_escape, self._escaping_bump = False, True

@@ -51,6 +51,7 @@ class FrontierExplorerNode:
         self.bump_pending = False       # a bumper was pressed while move_base drove (set by on_bumper)
         self.grid = None
         self.costmap = None
+        self.paused = None              # (explorer, strategy) of the last preempted exploration
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.markers = rospy.Publisher("iana/exploration/markers", MarkerArray, queue_size=1, latch=True)
@@ -198,8 +199,8 @@ class FrontierExplorerNode:
         cfg = dataclasses.replace(self.config, selection=dataclasses.replace(self.config.selection))
         if strategy != "frontier":
             cfg.selection.strategy = strategy
-        explorer = FrontierExplorer(cfg)
         start_time = rospy.Time.now()
+        explorer = self._resume_or_new(cfg, strategy, start_time.to_sec())
         deadline = start_time + rospy.Duration(allowance) if allowance > 0 else None
         try:
             if not self.move_base.wait_for_server(rospy.Duration(self.server_timeout)):
@@ -271,9 +272,22 @@ class FrontierExplorerNode:
                     return
         except Preempted:
             self._cancel_move_base()
+            explorer.pause(rospy.Time.now().to_sec())
+            self.paused = (explorer, strategy)
             r = R(error_code=R.PREEMPTED, error_message="cancelled", distance_traveled=self.distance,
                   explored_area=self._explored_area())
             self.server.set_preempted(r, "cancelled")
+
+    def _resume_or_new(self, cfg, strategy, now):
+        paused, self.paused = self.paused, None
+        if paused is not None and paused[1] == strategy and paused[0].resumable(now):
+            explorer, age = paused[0], now - paused[0].paused_at
+            explorer.resume(now)
+            rospy.loginfo("frontier_explorer: resuming the exploration preempted %.0f s ago (%d visited, %d given-up "
+                          "areas kept)", age, len(explorer.visited.points),
+                          len(explorer.given_up.points))
+            return explorer
+        return FrontierExplorer(cfg)
 
     def _sleep_until(self, until, deadline):
         while rospy.Time.now() < until and not rospy.is_shutdown():

@@ -28,6 +28,7 @@ class Frontier:
     path_distance: float        # m, BFS distance from the robot to goal_cell
     size: float = 0.0           # m, number of cells * resolution (the frontier's length)
     window: bool = False        # looks out of the building (see mark_window_frontiers): visited last
+    in_room: bool = False       # its goal lies in the robot's room (rooms.mark_room_frontiers): finished first
 
 
 @dataclass

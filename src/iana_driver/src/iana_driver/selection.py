@@ -5,6 +5,9 @@ cost = distance_weight * path_distance [m]
        + heading_weight * |heading change to the goal| [rad]
        + window_penalty if the frontier looks out of the building (frontiers.mark_window_frontiers)
        + start_weight * straight distance from the frontier's goal to the start [m]
+       - room_bonus if the frontier's goal lies in the robot's room (rooms.py: no door between them) and it is
+         no window frontier (the strips between desks and the glass stay last: with the bonus one imvs_office
+         run spent 90 s and two bumper presses at the south glass of the room it was in)
 Lowest wins. The current goal's cost is lowered by hysteresis_bonus while its frontier exists, so the
 explorer does not flip between two nearly equal frontiers as the map grows (the thesis' oscillation in
 corridors, 7.3/8.2). "nearest" takes the smallest path distance (thesis "closest"); "random" draws a
@@ -26,12 +29,13 @@ class SelectionConfig:
     same_goal_radius: float = 0.5   # m: a frontier goal this close to the current one is "the same"
     window_penalty: float = 10.0    # cost units added to a window frontier: rooms within 10 m come first
     start_weight: float = 0.0       # 1/m of the goal's distance from the start: areas near it are finished first
+    room_bonus: float = 0.0         # cost units taken off a frontier in the robot's room: a room is finished first
 
     def validate(self):
         if self.strategy not in STRATEGIES:
             raise ValueError("strategy must be one of %s, not %r" % (", ".join(STRATEGIES), self.strategy))
         for k in ("distance_weight", "gain_weight", "heading_weight", "hysteresis_bonus", "same_goal_radius",
-                  "window_penalty", "start_weight"):
+                  "window_penalty", "start_weight", "room_bonus"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -48,7 +52,9 @@ def frontier_cost(cfg, frontier, robot_pose, start=None):
     """start: (x, y) where the exploration began, or None (no start term)."""
     c = (cfg.distance_weight * frontier.path_distance - cfg.gain_weight * frontier.size
          + cfg.heading_weight * heading_change(robot_pose, frontier.goal)
-         + (cfg.window_penalty if getattr(frontier, "window", False) else 0.0))
+         + (cfg.window_penalty if getattr(frontier, "window", False) else 0.0)
+         - (cfg.room_bonus if getattr(frontier, "in_room", False) and not getattr(frontier, "window", False)
+            else 0.0))
     if start is not None:
         # The greedy choice followed imvs_office's corridor away from the start and left the rooms beside it
         # for the end (4 of 7 runs of 900 s never entered one to three of them: 74-87 %); a rise in cost with

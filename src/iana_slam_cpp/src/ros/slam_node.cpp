@@ -54,6 +54,17 @@ struct NodeConfig {
   int max_queued_scans = 3;
 };
 
+// A length parameter (m, finite, >= 0); anything else keeps *value (the default) with a logged error.
+void ReadLength(const ros::NodeHandle& p, const std::string& name, double* value) {
+  double read = *value;
+  p.param(name, read, read);
+  if (read >= 0.0 && std::isfinite(read)) {
+    *value = read;
+  } else {
+    ROS_ERROR("slam_node: %s %g is not a length >= 0 m; using the default %g m", name.c_str(), read, *value);
+  }
+}
+
 struct QueuedScan {
   ros::Time stamp;
   slam::RangeScan scan;
@@ -148,22 +159,8 @@ class SlamNode {
                 rendering.hit_probability, rendering.miss_probability, invalid.c_str(), o.map.hit_probability,
                 o.map.miss_probability);
     }
-    double no_return = o.no_return_ray_length;
-    p.param("no_return_ray_length", no_return, no_return);
-    if (no_return >= 0.0 && std::isfinite(no_return)) {
-      o.no_return_ray_length = no_return;
-    } else {
-      ROS_ERROR("slam_node: no_return_ray_length %g is not a length >= 0 m; using the default %g m", no_return,
-                o.no_return_ray_length);
-    }
-    double hull_margin = o.no_return_hull_margin;
-    p.param("no_return_hull_margin", hull_margin, hull_margin);
-    if (hull_margin >= 0.0 && std::isfinite(hull_margin)) {
-      o.no_return_hull_margin = hull_margin;
-    } else {
-      ROS_ERROR("slam_node: no_return_hull_margin %g is not a length >= 0 m; using the default %g m", hull_margin,
-                o.no_return_hull_margin);
-    }
+    ReadLength(p, "no_return_ray_length", &o.no_return_ray_length);
+    ReadLength(p, "no_return_hull_margin", &o.no_return_hull_margin);
     p.param("keyframe_distance", o.keyframe_distance, o.keyframe_distance);
     p.param("keyframe_angle", o.keyframe_angle, o.keyframe_angle);
     p.param("submap_nodes", o.submap_nodes, o.submap_nodes);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "iana_slam_cpp/slam/range_scan.h"
@@ -12,6 +13,17 @@
 namespace iana_slam_cpp {
 namespace slam {
 namespace {
+
+// A scan starting at angle 0 with the lidar's 0.15 m minimum range.
+RangeScan ScanFromZero(double angle_increment, double range_max, std::vector<float> ranges) {
+  RangeScan scan;
+  scan.angle_min = 0.0;
+  scan.angle_increment = angle_increment;
+  scan.range_min = 0.15;
+  scan.range_max = range_max;
+  scan.ranges = std::move(ranges);
+  return scan;
+}
 
 TEST(OccupancyGridTest, RayCastingMarksHitOccupiedAndPathFree) {
   OccupancyGrid grid;
@@ -114,12 +126,7 @@ TEST(OccupancyGridTest, OccupiedHullSpansTheWallsAndClipsRays) {
 }
 
 TEST(ScanPreprocessingTest, NoReturnAnglesAreInfAndBeyondRangeOnly) {
-  RangeScan scan;
-  scan.angle_min = 0.0;
-  scan.angle_increment = 0.5;
-  scan.range_min = 0.15;
-  scan.range_max = 6.0;
-  scan.ranges = {INFINITY, NAN, -INFINITY, 0.0f, 2.0f, 6.0f, 7.5f, 0.05f};
+  const RangeScan scan = ScanFromZero(0.5, 6.0, {INFINITY, NAN, -INFINITY, 0.0f, 2.0f, 6.0f, 7.5f, 0.05f});
   const std::vector<float> angles = NoReturnAngles(scan, ScanFilterOptions());
   ASSERT_EQ(angles.size(), 3u);  // +inf, the reading at range_max and the one beyond it
   EXPECT_FLOAT_EQ(angles[0], 0.0f);
@@ -128,12 +135,8 @@ TEST(ScanPreprocessingTest, NoReturnAnglesAreInfAndBeyondRangeOnly) {
 }
 
 TEST(ScanPreprocessingTest, RejectsInvalidReadingsAndThinsPoints) {
-  RangeScan scan;
-  scan.angle_min = 0.0;
-  scan.angle_increment = 0.001;
-  scan.range_min = 0.15;
-  scan.range_max = 12.0;
-  scan.ranges = {NAN, INFINITY, -INFINITY, 0.0f, -1.0f, 0.05f, 12.0f, 50.0f, 2.0f, 2.0f, 2.0f, 5.0f};
+  const RangeScan scan =
+      ScanFromZero(0.001, 12.0, {NAN, INFINITY, -INFINITY, 0.0f, -1.0f, 0.05f, 12.0f, 50.0f, 2.0f, 2.0f, 2.0f, 5.0f});
   ScanFilterOptions o;
   const PointCloud2D points = ScanToPoints(scan, o);
   ASSERT_EQ(points.size(), 4u);  // the three 2 m returns and the 5 m one
