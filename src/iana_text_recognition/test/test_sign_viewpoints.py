@@ -223,3 +223,30 @@ def test_a_cabinet_hiding_a_piece_of_wall_is_no_door():
     found = find_viewpoints(grid, ViewpointConfig())
     assert not at_cabinet(found)
     assert len(found) == 2 * len(world.door_signs)          # every real door still has its two viewpoints
+
+
+def test_the_jamb_where_a_sign_was_seen_goes_first():
+    # Full-stack run 7: exploring west to east, the robot reached every door's west jamb first, but every sign hangs
+    # east of its door; in 5 of those 10 detours the zoom camera had read the east jamb's sign once on the way.
+    grid, _ = office()
+    config = ViewpointConfig()
+    found = find_viewpoints(grid, config)
+    south = sorted((v for v in found if v.yaw < 0), key=lambda v: v.x)   # the south door's two jambs
+    west, east = south
+    sign = (east.target_x + 0.05, east.target_y, east.yaw + math.pi)    # seen once, hangs where `east` aims
+    listed = pending(found, [], [], config, 0.0, [sign])
+    assert east in listed and west not in listed
+    assert len(listed) == len(found) - 1                                # the north door is not concerned
+    # The east jamb visited and its sign still unfinished: west waits while east may come back for a retry...
+    visits = [(east.x, east.y, 100.0)]
+    assert west not in pending(found, visits, [], config, 105.0, [sign])
+    later = pending(found, visits, [], config, 111.0, [sign])
+    assert east in later and west not in later
+    # ... and comes back once east had all its visits.
+    visits = [(east.x, east.y, t) for t in (100.0, 120.0, 140.0)]
+    assert west in pending(found, visits, [], config, 200.0, [sign])
+    # Read complete there: west is dropped for good (a door face carries one sign).
+    done = [(sign[0], sign[1], sign[2], True)]
+    assert west not in pending(found, visits, done, config, 200.0, [])
+    # No sign seen at either jamb: both are offered, as before.
+    assert west in pending(found, [], [], config) and east in pending(found, [], [], config)

@@ -287,7 +287,9 @@ def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]
     within a door's reach along it). The corridor side is the side with the longer free run along the wall;
     once a room is explored that is sometimes the room, and the robot then went into it to look at a face
     without a sign (full-stack run 6: 5 room-side detours of ~20 s after the corridor side's visits, one of
-    which saw a far plate through the door and read it as `5.2I`)."""
+    which saw a far plate through the door and read it as `5.2I`). Last, a jamb viewpoint waits while the other
+    jamb of its door face, where an unfinished sign was seen, is pending (`_sign_jamb_first`)."""
+    viewpoints = list(viewpoints)
     reach = config.door_max_width / 2.0 + config.sign_offset + config.done_radius
     behind = config.max_wall_thickness + config.max_reading_distance + config.done_radius
     kept = []
@@ -322,4 +324,35 @@ def pending(viewpoints: Iterable[Viewpoint], visited: Sequence[Tuple[float, ...]
                 break
         if not read:
             kept.append(v)
-    return kept
+    return _sign_jamb_first(list(viewpoints), kept, visited, unfinished, config)
+
+
+def _sign_jamb_first(viewpoints: List[Viewpoint], kept: List[Viewpoint], visited: Sequence[Tuple[float, ...]],
+                     unfinished: Sequence[Tuple[float, float, float]], config: ViewpointConfig) -> List[Viewpoint]:
+    """Of a door face's two jamb viewpoints, the one without a sign seen at its aim waits while the one with it can
+    still come (kept now, or back for a retry: fewer than max_visits visits). The zoom camera often catches a
+    plate once on the way (full-stack run 7: in 5 of its 10 detours to a jamb without a sign it had read the other
+    jamb's sign within the 40 s before); once that sign is read complete the waiting viewpoint is dropped for good
+    (`pending`), and once its own viewpoint has had its visits the other one comes back."""
+    def facing(v, yaw):
+        return math.cos(yaw) * math.cos(v.yaw) + math.sin(yaw) * math.sin(v.yaw) < 0.0
+
+    def has_sign(v):
+        return any(facing(v, yaw) and math.hypot(v.target_x - x, v.target_y - y) < config.done_radius
+                   for x, y, yaw in unfinished)
+
+    def can_come(v):
+        if any(v is k for k in kept):
+            return True
+        visits = sum(1 for p in visited if math.hypot(v.x - p[0], v.y - p[1]) < config.done_radius)
+        return visits < config.max_visits
+
+    with_sign = [w for w in viewpoints if has_sign(w) and can_come(w)]
+    out = []
+    for v in kept:
+        if not has_sign(v) and any(w is not v and math.cos(w.yaw - v.yaw) > 0.9
+                                   and math.hypot(w.door_x - v.door_x, w.door_y - v.door_y) < config.done_radius
+                                   for w in with_sign):
+            continue
+        out.append(v)
+    return out
