@@ -33,7 +33,13 @@ add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
 add_executable(planner_benchmark src/planning/planner_benchmark.cpp)
 target_link_libraries(planner_benchmark ${PROJECT_NAME}_core)
 
-install(TARGETS ${PROJECT_NAME}_core move_base planner_benchmark
+# Closed-loop reproductions of open problems, as measuring tools (they print figures, nothing passes or fails).
+foreach(_b door_walker door_mouth)
+  add_executable(${_b}_benchmark benchmark/${_b}_benchmark.cpp)
+  target_link_libraries(${_b}_benchmark ${PROJECT_NAME}_core)
+endforeach()
+
+install(TARGETS door_mouth_benchmark door_walker_benchmark ${PROJECT_NAME}_core move_base planner_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -20,6 +20,8 @@ DWAPlannerROS:
   xy_goal_tolerance: 0.05      # [m] issue target <= 0.10 m (thesis 0.15 plus odometry error measured up to 0.24 m)
   yaw_goal_tolerance: 0.15     # [rad] turtlebot 0.3 (17 deg) is visibly crooked; 0.15 = 8.6 deg
   trans_stopped_vel: 0.05      # [m/s] below this the robot counts as stopped before turning to the goal yaw
+  rot_stopped_vel: 0.1         # [rad/s] success is declared only once the in-place turn inside yaw_goal_tolerance is
+                               # slower than this (ROS dwa's default): declared while turning, 3 session-7 goals ended 0.19-0.22 rad off
   # Walking people (moving_obstacles tracker below): an arc that meets a mover's predicted disc within sim_time
   # is rejected; the arc's end pays mover_scale per metre of gap below mover_comfort to the mover's lane (where it
   # walks within mover_horizon). The simulator's people, like many real ones, never give way: a robot that only

@@ -1,4 +1,5 @@
 #include "iana_move_base/costmap/layered_costmap.h"
+#include "iana_move_base/costmap/map_check.h"
 
 #include <gtest/gtest.h>
 
@@ -257,6 +258,23 @@ TEST(LayeredCostmap, ABumperContactSurvivesBeamsAndRecoveriesUntilItExpires) {
   costmap.ClearContacts();
   costmap.Update();
   EXPECT_LT(costmap.costs().At(mx, my), kInscribed);
+}
+
+TEST(CheckMapInfo, ARotatedOriginIsRefusedWithTheReason) {
+  EXPECT_EQ(CheckMapInfo(100, 50, 0.05, 5000, 0.0), "");
+  EXPECT_EQ(CheckMapInfo(100, 50, 0.05, 5000, 2.0 * M_PI), "");  // a full turn is no rotation
+  const std::string rotated = CheckMapInfo(100, 50, 0.05, 5000, 0.5);
+  EXPECT_NE(rotated.find("rotated by 0.5 rad"), std::string::npos) << rotated;
+  EXPECT_NE(rotated.find("not supported"), std::string::npos) << rotated;
+  EXPECT_NE(CheckMapInfo(100, 50, 0.05, 5000, -M_PI / 2).find("rotated"), std::string::npos);
+  EXPECT_NE(CheckMapInfo(100, 50, 0.05, 5000, std::nan("")), "");
+}
+
+TEST(CheckMapInfo, MalformedMapsAreRefused) {
+  EXPECT_NE(CheckMapInfo(0, 50, 0.05, 0, 0.0).find("malformed"), std::string::npos);
+  EXPECT_NE(CheckMapInfo(100, 50, 0.0, 5000, 0.0).find("malformed"), std::string::npos);
+  EXPECT_NE(CheckMapInfo(100, 50, std::nan(""), 5000, 0.0).find("malformed"), std::string::npos);
+  EXPECT_NE(CheckMapInfo(100, 50, 0.05, 4999, 0.0).find("malformed"), std::string::npos);
 }
 
 }  // namespace

@@ -304,7 +304,8 @@ DwaResult DwaPlanner::ComputeVelocity(const CostGrid& costmap, const Pose2& pose
     }
     const double err = Wrap(goal_yaw - pose.yaw);
     if (std::fabs(err) <= config_.yaw_goal_tolerance) {
-      result.goal_reached = true;
+      // Brake the turn first and judge the yaw where the robot has stopped (it turns back if it overshot).
+      if (std::fabs(current.w) <= config_.stopped_vel_rot) result.goal_reached = true;
       return result;
     }
     // Fastest turn that can still stop at the goal yaw: w = sqrt(2 a |err|), not overshooting in one period.

@@ -7,48 +7,16 @@
 #include <random>
 
 #include "iana_move_base/costmap/inflation.h"
+#include "../../test/dwa_scene.h"
 
 namespace iana_move_base {
 namespace {
 
-// A 4 m x 4 m local costmap centred on the origin with point obstacles, inflated with the defaults.
-struct Scene {
-  CostGrid grid;
-  std::vector<Point2> obstacles;
-  InflationConfig inflation;
+using test_support::Drive;
+using test_support::DriveRun;
+using test_support::Scene;
+using test_support::StraightPlan;
 
-  Scene() {
-    GridGeometry g;
-    g.width = g.height = 80;
-    g.resolution = 0.05;
-    g.origin_x = g.origin_y = -2.0;
-    grid.Reset(g, kFree);
-  }
-  void Add(double x, double y) {
-    int mx, my;
-    if (!grid.geometry.WorldToMap(x, y, &mx, &my)) return;
-    grid.cost[grid.geometry.Index(mx, my)] = kLethal;
-    double cx, cy;
-    grid.geometry.MapToWorld(mx, my, &cx, &cy);
-    obstacles.push_back({cx, cy});
-  }
-  void Finish() { Inflate(inflation, &grid); }
-  // Geometric check, independent of the cost grid: the Kobuki disc (radius 0.18 m) contains no obstacle
-  // point (scan end points land on cell centres).
-  bool Touches(const Pose2& p) const {
-    for (const Point2& o : obstacles) {
-      if (std::hypot(p.x - o.x, p.y - o.y) < 0.18) return true;
-    }
-    return false;
-  }
-};
-
-std::vector<Point2> StraightPlan(Point2 a, Point2 b) {
-  std::vector<Point2> plan;
-  const int n = 40;
-  for (int i = 0; i <= n; ++i) plan.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
-  return plan;
-}
 
 TEST(DwaPlanner, NeverChoosesACollidingTrajectory) {
   std::mt19937 rng(11);
@@ -133,30 +101,6 @@ TEST(DwaPlanner, FromStandstillFacingAWallItTurnsInPlace) {
 }
 
 // Closed loop with exact kinematics: each command is executed for one control period.
-struct DriveRun {
-  Pose2 pose;
-  bool touched = false;
-  int cycles = 0;
-};
-DriveRun Drive(const Scene& scene, DwaPlanner* dwa, Pose2 pose, const std::vector<Point2>& plan, double goal_yaw,
-          int max_cycles) {
-  DriveRun run;
-  Velocity current;
-  const double dt = dwa->config().control_period;
-  for (run.cycles = 0; run.cycles < max_cycles; ++run.cycles) {
-    const DwaResult r = dwa->ComputeVelocity(scene.grid, pose, current, plan, goal_yaw);
-    if (r.goal_reached) break;
-    current = r.ok ? r.cmd : Velocity();
-    for (int k = 0; k < 10; ++k) {
-      pose.x += current.v * dt / 10 * std::cos(pose.yaw);
-      pose.y += current.v * dt / 10 * std::sin(pose.yaw);
-      pose.yaw += current.w * dt / 10;
-      run.touched = run.touched || scene.Touches(pose);
-    }
-  }
-  run.pose = pose;
-  return run;
-}
 
 // Root cause of most stalls in the simulator benchmark: next to a box corner, with the local goal behind it,
 // the straight-line goal distance rewarded facing the box; every forward arc then hit the inscribed zone,
@@ -194,362 +138,6 @@ TEST(DwaPlanner, GetsAroundABoxCornerInsteadOfTurningOnTheSpot) {
     EXPECT_FALSE(run.touched) << "start yaw " << yaw;
     EXPECT_LT(std::hypot(run.pose.x - 1.3, run.pose.y - 0.6), DwaConfig().xy_goal_tolerance + 0.01) << "start yaw " << yaw << " ended at (" << run.pose.x
                                                                     << ", " << run.pose.y << ") after " << run.cycles;
-  }
-}
-
-// Freiburg 52, goal 16 of the benchmark (session 6: aborted after four oscillation recoveries; session 7: reached
-// after four): replayed in the simulator (session 7), the robot came through a 0.9 m door and stopped 0.61 m short of
-// the goal at the door's north mouth, the east jamb's end 0.29 m to its east-south-east, the goal 0.48 m east and
-// 0.37 m north; DWA crept at 0.02 m/s for 9 s, then turned in place in one direction through full circles until the
-// recoveries. The obstacles here are the map's occupied cells within 1.95 m of that pose (robot-centred), the plan
-// is the global plan of that moment. Known failure (enable once fixed): on 019e0cc every start heading (1.0, 1.4,
-// 0.8) moves < 0.1 m in 300 cycles and spins; without the in-place "rest of the half turn" scoring it still spins at
-// 1.0 (so that rule is not the only cause).
-TEST(DwaPlanner, DISABLED_LeavesADoorMouthTowardsAGoalBesideTheJamb) {
-  Scene scene;
-  const std::vector<Point2> cells = {
-{-1.917, -0.279},
-{-1.917, -0.229},
-{-1.917, -0.179},
-{-1.917, -0.129},
-{-1.917, -0.079},
-{-1.867, -0.279},
-{-1.867, -0.229},
-{-1.867, -0.179},
-{-1.867, -0.129},
-{-1.867, -0.079},
-{-1.817, -0.279},
-{-1.817, -0.229},
-{-1.817, -0.179},
-{-1.817, -0.129},
-{-1.817, -0.079},
-{-1.767, -0.279},
-{-1.767, -0.229},
-{-1.767, -0.179},
-{-1.767, -0.129},
-{-1.767, -0.079},
-{-1.717, -0.279},
-{-1.717, -0.229},
-{-1.717, -0.179},
-{-1.717, -0.129},
-{-1.717, -0.079},
-{-1.667, -0.279},
-{-1.667, -0.229},
-{-1.667, -0.179},
-{-1.667, -0.129},
-{-1.667, -0.079},
-{-1.617, -0.279},
-{-1.617, -0.229},
-{-1.617, -0.179},
-{-1.617, -0.129},
-{-1.617, -0.079},
-{-1.567, -0.279},
-{-1.567, -0.229},
-{-1.567, -0.179},
-{-1.567, -0.129},
-{-1.567, -0.079},
-{-1.517, -0.279},
-{-1.517, -0.229},
-{-1.517, -0.179},
-{-1.517, -0.129},
-{-1.517, -0.079},
-{-1.467, -0.279},
-{-1.467, -0.229},
-{-1.467, -0.179},
-{-1.467, -0.129},
-{-1.467, -0.079},
-{-1.417, -0.279},
-{-1.417, -0.229},
-{-1.417, -0.179},
-{-1.417, -0.129},
-{-1.417, -0.079},
-{-1.367, -0.279},
-{-1.367, -0.229},
-{-1.367, -0.179},
-{-1.367, -0.129},
-{-1.367, -0.079},
-{-1.317, -0.279},
-{-1.317, -0.229},
-{-1.317, -0.179},
-{-1.317, -0.129},
-{-1.317, -0.079},
-{-1.267, -0.279},
-{-1.267, -0.229},
-{-1.267, -0.179},
-{-1.267, -0.129},
-{-1.267, -0.079},
-{-1.217, -0.279},
-{-1.217, -0.229},
-{-1.217, -0.179},
-{-1.217, -0.129},
-{-1.217, -0.079},
-{-1.167, -0.279},
-{-1.167, -0.229},
-{-1.167, -0.179},
-{-1.167, -0.129},
-{-1.167, -0.079},
-{-1.117, -0.279},
-{-1.117, -0.229},
-{-1.117, -0.179},
-{-1.117, -0.129},
-{-1.117, -0.079},
-{-1.067, -0.279},
-{-1.067, -0.229},
-{-1.067, -0.179},
-{-1.067, -0.129},
-{-1.067, -0.079},
-{-1.017, -0.279},
-{-1.017, -0.229},
-{-1.017, -0.179},
-{-1.017, -0.129},
-{-1.017, -0.079},
-{-0.967, -0.279},
-{-0.967, -0.229},
-{-0.967, -0.179},
-{-0.967, -0.129},
-{-0.967, -0.079},
-{-0.917, -0.279},
-{-0.917, -0.229},
-{-0.917, -0.179},
-{-0.917, -0.129},
-{-0.917, -0.079},
-{-0.867, -0.279},
-{-0.867, -0.229},
-{-0.867, -0.179},
-{-0.867, -0.129},
-{-0.867, -0.079},
-{-0.817, -0.279},
-{-0.817, -0.229},
-{-0.817, -0.179},
-{-0.817, -0.129},
-{-0.817, -0.079},
-{-0.767, -0.279},
-{-0.767, -0.229},
-{-0.767, -0.179},
-{-0.767, -0.129},
-{-0.767, -0.079},
-{-0.717, -0.279},
-{-0.717, -0.229},
-{-0.717, -0.179},
-{-0.717, -0.129},
-{-0.717, -0.079},
-{-0.667, -0.279},
-{-0.667, -0.229},
-{-0.667, -0.179},
-{-0.667, -0.129},
-{-0.667, -0.079},
-{0.283, -0.279},
-{0.283, -0.229},
-{0.283, -0.179},
-{0.283, -0.129},
-{0.283, -0.079},
-{0.333, -0.279},
-{0.333, -0.229},
-{0.333, -0.179},
-{0.333, -0.129},
-{0.333, -0.079},
-{0.383, -0.279},
-{0.383, -0.229},
-{0.383, -0.179},
-{0.383, -0.129},
-{0.383, -0.079},
-{0.433, -0.279},
-{0.433, -0.229},
-{0.433, -0.179},
-{0.433, -0.129},
-{0.433, -0.079},
-{0.483, -0.279},
-{0.483, -0.229},
-{0.483, -0.179},
-{0.483, -0.129},
-{0.483, -0.079},
-{0.533, -0.279},
-{0.533, -0.229},
-{0.533, -0.179},
-{0.533, -0.129},
-{0.533, -0.079},
-{0.583, -0.279},
-{0.583, -0.229},
-{0.583, -0.179},
-{0.583, -0.129},
-{0.583, -0.079},
-{0.633, -0.279},
-{0.633, -0.229},
-{0.633, -0.179},
-{0.633, -0.129},
-{0.633, -0.079},
-{0.683, -0.279},
-{0.683, -0.229},
-{0.683, -0.179},
-{0.683, -0.129},
-{0.683, -0.079},
-{0.733, -0.279},
-{0.733, -0.229},
-{0.733, -0.179},
-{0.733, -0.129},
-{0.733, -0.079},
-{0.783, -0.279},
-{0.783, -0.229},
-{0.783, -0.179},
-{0.783, -0.129},
-{0.783, -0.079},
-{0.833, -0.279},
-{0.833, -0.229},
-{0.833, -0.179},
-{0.833, -0.129},
-{0.833, -0.079},
-{0.883, -0.279},
-{0.883, -0.229},
-{0.883, -0.179},
-{0.883, -0.129},
-{0.883, -0.079},
-{0.933, -0.279},
-{0.933, -0.229},
-{0.933, -0.179},
-{0.933, -0.129},
-{0.933, -0.079},
-{0.983, -0.279},
-{0.983, -0.229},
-{0.983, -0.179},
-{0.983, -0.129},
-{0.983, -0.079},
-{1.033, -0.279},
-{1.033, -0.229},
-{1.033, -0.179},
-{1.033, -0.129},
-{1.033, -0.079},
-{1.083, -0.279},
-{1.083, -0.229},
-{1.083, -0.179},
-{1.083, -0.129},
-{1.083, -0.079},
-{1.133, -0.279},
-{1.133, -0.229},
-{1.133, -0.179},
-{1.133, -0.129},
-{1.133, -0.079},
-{1.183, -0.279},
-{1.183, -0.229},
-{1.183, -0.179},
-{1.183, -0.129},
-{1.183, -0.079},
-{1.233, -0.279},
-{1.233, -0.229},
-{1.233, -0.179},
-{1.233, -0.129},
-{1.233, -0.079},
-{1.283, -0.279},
-{1.283, -0.229},
-{1.283, -0.179},
-{1.283, -0.129},
-{1.283, -0.079},
-{1.333, -0.279},
-{1.333, -0.229},
-{1.333, -0.179},
-{1.333, -0.129},
-{1.333, -0.079},
-{1.383, -0.279},
-{1.383, -0.229},
-{1.383, -0.179},
-{1.383, -0.129},
-{1.383, -0.079},
-{1.433, -0.279},
-{1.433, -0.229},
-{1.433, -0.179},
-{1.433, -0.129},
-{1.433, -0.079},
-{1.483, -0.279},
-{1.483, -0.229},
-{1.483, -0.179},
-{1.483, -0.129},
-{1.483, -0.079},
-{1.533, -0.279},
-{1.533, -0.229},
-{1.533, -0.179},
-{1.533, -0.129},
-{1.533, -0.079},
-{1.583, -0.279},
-{1.583, -0.229},
-{1.583, -0.179},
-{1.583, -0.129},
-{1.583, -0.079},
-{1.633, -0.279},
-{1.633, -0.229},
-{1.633, -0.179},
-{1.633, -0.129},
-{1.633, -0.079},
-{1.683, -0.279},
-{1.683, -0.229},
-{1.683, -0.179},
-{1.683, -0.129},
-{1.683, -0.079},
-{1.733, -0.279},
-{1.733, -0.229},
-{1.733, -0.179},
-{1.733, -0.129},
-{1.733, -0.079},
-{1.783, -0.279},
-{1.783, -0.229},
-{1.783, -0.179},
-{1.783, -0.129},
-{1.783, -0.079},
-{1.833, -0.279},
-{1.833, -0.229},
-{1.833, -0.179},
-{1.833, -0.129},
-{1.833, -0.079},
-{1.883, -0.279},
-{1.883, -0.229},
-{1.883, -0.179},
-{1.883, -0.129},
-{1.883, -0.079},
-{1.933, -0.279},
-{1.933, -0.229},
-{1.933, -0.179},
-{1.933, -0.129},
-{1.933, -0.079}};
-  for (const Point2& c : cells) scene.Add(c.x, c.y);
-  scene.Finish();
-  const std::vector<Point2> plan = {
-{0.009, -0.071},
-{-0.017, -0.029},
-{-0.042, -0.004},
-{-0.067, 0.021},
-{-0.092, 0.046},
-{-0.117, 0.071},
-{-0.142, 0.096},
-{-0.167, 0.121},
-{-0.192, 0.146},
-{-0.217, 0.171},
-{-0.217, 0.221},
-{-0.217, 0.271},
-{-0.184, 0.304},
-{-0.150, 0.338},
-{-0.117, 0.371},
-{-0.084, 0.404},
-{-0.050, 0.438},
-{-0.017, 0.471},
-{0.027, 0.477},
-{0.071, 0.484},
-{0.114, 0.490},
-{0.158, 0.496},
-{0.202, 0.502},
-{0.246, 0.509},
-{0.289, 0.515},
-{0.333, 0.521},
-{0.363, 0.491},
-{0.393, 0.461},
-{0.423, 0.431},
-{0.453, 0.401},
-{0.483, 0.371}};
-  for (double yaw : {1.0, 1.4, 0.8}) {
-    DwaConfig config;
-    config.xy_goal_tolerance = 0.05;  // the node's
-    DwaPlanner dwa(config);
-    const DriveRun run = Drive(scene, &dwa, {0.0, 0.0, yaw}, plan, 3.095, 300);
-    EXPECT_FALSE(run.touched) << "start yaw " << yaw;
-    EXPECT_LT(run.cycles, 150) << "start yaw " << yaw << " ended at (" << run.pose.x << ", " << run.pose.y << ", "
-                               << run.pose.yaw << ")";
   }
 }
 
@@ -691,6 +279,51 @@ TEST(DwaPlanner, AtTheGoalTurnsInPlaceToTheGoalYawThenReportsSuccess) {
   r = dwa.ComputeVelocity(scene.grid, {0, 0, M_PI / 2 - 0.05}, {0.0, 0.0}, plan, M_PI / 2);
   EXPECT_TRUE(r.goal_reached);
   EXPECT_EQ(r.cmd.w, 0.0);
+}
+
+// The simulator's Kobuki (iana_sim kinematics: 5 rad/s^2) with the pose the planner sees `lag` seconds old. The robot
+// arrives at its xy goal still turning at `w0`; the yaw where it finally stands must be within the tolerance. Pose and
+// velocity are equally old (both come from odometry through TF in the node).
+double FinalYawErrorAfterSuccess(double yaw0, double w0, double lag, double goal_yaw) {
+  Scene scene;
+  scene.Finish();
+  DwaPlanner dwa{DwaConfig()};
+  const std::vector<Point2> plan = StraightPlan({-0.5, 0}, {0.0, 0.0});
+  std::vector<Pose2> history(static_cast<size_t>(std::lround(lag / 0.01)) + 1, Pose2{w0, 0.0, yaw0});
+  double yaw = yaw0, w = w0, w_cmd = 0.0;
+  bool reached = false;
+  for (int cycle = 0; cycle < 200 && !reached; ++cycle) {
+    // Pose2 carries (yaw, w) of the same odometry reading: x holds w here.
+    const DwaResult r = dwa.ComputeVelocity(scene.grid, {0, 0, history.front().yaw}, {0.0, history.front().x}, plan,
+                                            goal_yaw);
+    reached = r.goal_reached;
+    w_cmd = reached ? 0.0 : r.cmd.w;
+    for (int s = 0; s < 10; ++s) {
+      w += std::max(-0.05, std::min(0.05, w_cmd - w));
+      yaw += w * 0.01;
+      history.erase(history.begin());
+      history.push_back(Pose2{w, 0.0, yaw});
+    }
+  }
+  EXPECT_TRUE(reached);
+  for (int s = 0; s < 100; ++s) {  // move_base stops the robot at success
+    w += std::max(-0.05, std::min(0.05, -w));
+    yaw += w * 0.01;
+  }
+  return std::fabs(std::remainder(goal_yaw - yaw, 2.0 * M_PI));
+}
+
+TEST(DwaPlanner, SuccessIsDeclaredOnlyOnceTheTurnHasStoppedWithinTheYawTolerance) {
+  // Session 7: three goals ended 0.19-0.22 rad off after success (tolerance 0.15). Success declared while still
+  // turning at 1.2 rad/s inside the tolerance ends 0.38 rad off with a 0.2 s old pose.
+  for (double lag : {0.0, 0.1, 0.2}) {
+    for (double w0 : {-1.2, -0.5, 0.0, 0.5, 1.2}) {
+      for (double yaw0 : {0.1, -0.1, 0.6, -1.5, 2.5}) {
+        EXPECT_LE(FinalYawErrorAfterSuccess(yaw0, w0, lag, 0.0), DwaConfig().yaw_goal_tolerance)
+            << "lag " << lag << " w0 " << w0 << " yaw0 " << yaw0;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -8,55 +8,17 @@
 
 #include "iana_move_base/costmap/inflation.h"
 #include "iana_move_base/planning/dwa_planner.h"
+#include "../../test/closed_loop.h"
 
 namespace iana_move_base {
 namespace {
 
-struct Circle {
-  double x, y, r;
-};
-struct Segment {
-  double x0, y0, x1, y1;
-};
-
-// 360 beams of 1 degree from `sensor` (beam 0 at -pi, like the RPLidar driver), first hit on circles and segments
-// within 6 m; NaN x where nothing is hit.
-std::vector<Point2> Scan(const Point2& sensor, const std::vector<Circle>& circles, const std::vector<Segment>& segs) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<Point2> points(360, Point2{nan, nan});
-  for (int i = 0; i < 360; ++i) {
-    const double a = -M_PI + i * M_PI / 180.0, dx = std::cos(a), dy = std::sin(a);
-    double best = 6.0;
-    for (const Circle& c : circles) {
-      const double fx = sensor.x - c.x, fy = sensor.y - c.y;
-      const double b = fx * dx + fy * dy, cc = fx * fx + fy * fy - c.r * c.r, disc = b * b - cc;
-      if (disc < 0.0) continue;
-      const double t = -b - std::sqrt(disc);
-      if (t > 0.0) best = std::min(best, t);
-    }
-    for (const Segment& s : segs) {
-      const double ex = s.x1 - s.x0, ey = s.y1 - s.y0;
-      const double den = dx * ey - dy * ex;
-      if (std::fabs(den) < 1e-12) continue;
-      const double t = ((s.x0 - sensor.x) * ey - (s.y0 - sensor.y) * ex) / den;
-      const double u = ((s.x0 - sensor.x) * dy - (s.y0 - sensor.y) * dx) / den;
-      if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
-    }
-    if (best < 6.0) points[i] = {sensor.x + best * dx, sensor.y + best * dy};
-  }
-  return points;
-}
-
-// A 5 cm grid of width x height cells with its corner at (origin_x, origin_y) [m].
-GridGeometry Grid5cm(double origin_x, double origin_y, int width, int height) {
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.origin_x = origin_x;
-  g.origin_y = origin_y;
-  g.width = width;
-  g.height = height;
-  return g;
-}
+using test_support::Circle;
+using test_support::Grid5cm;
+using test_support::Scan;
+using test_support::Segment;
+using test_support::Step;
+using test_support::StepBesideAWalker;
 
 // The inflated costs of a 2.5 m corridor on grid g (walls in rows 4-5 and 54-55: y = +-1.25 m for a grid whose
 // corner is at y = -1.5 m) with every finite scan point as a lethal cell.
@@ -73,15 +35,6 @@ CostGrid CorridorCosts(const GridGeometry& g, const std::vector<Point2>& scan) {
   InflationConfig inflation;
   Inflate(inflation, &grid);
   return grid;
-}
-
-// The unicycle base after dt s at velocity vel.
-Pose2 Step(const Pose2& robot, const Velocity& vel, double dt) {
-  Pose2 next = robot;
-  next.x += vel.v * dt * std::cos(robot.yaw);
-  next.y += vel.v * dt * std::sin(robot.yaw);
-  next.yaw += vel.w * dt;
-  return next;
 }
 
 // One control cycle at time t: the tracker sees the scan, DWA plans on the corridor's costs with its movers.
@@ -329,14 +282,8 @@ double RunStandingEncounter(const DwaConfig& config, double person_y, double per
     const std::vector<Point2> scan = Scan({robot.x, robot.y}, {person}, walls);
     const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
     vel = r.ok ? r.cmd : Velocity();
-    for (int s = 0; s < 10; ++s) {
-      const double dt = 0.01, tt = t + s * dt;
-      // The simulator's people walk on through a standing robot; a moving robot is stopped at contact.
-      const Pose2 next = Step(robot, vel, dt);
-      const double gap_next = std::hypot(next.x - (x0 + person_vx * tt), next.y - person_y) - kRobot - kPerson;
-      if (gap_next >= 0.0) robot = next;
-      min_gap = std::min(min_gap, std::hypot(robot.x - (x0 + person_vx * tt), robot.y - person_y) - kRobot - kPerson);
-    }
+    const auto walker = [&](double tt) { return Point2{x0 + person_vx * tt, person_y}; };
+    min_gap = std::min(min_gap, StepBesideAWalker(&robot, vel, t, walker, kRobot, kPerson));
   }
   return min_gap;
 }
@@ -530,13 +477,8 @@ double RunOvertakenInTheDeadAngle(const MovingObstacleConfig& tracking, double p
     }
     const DwaResult r = TrackAndPlan(t, g, scan, robot, vel, plan, true, &tracker, &dwa);
     vel = r.ok ? r.cmd : Velocity();
-    for (int s = 0; s < 10; ++s) {
-      const double dt = 0.01, tt = t + s * dt;
-      const Pose2 next = Step(robot, vel, dt);
-      const double gap_next = std::hypot(next.x - (kX0 + kVx * tt), next.y - person_y) - kRobot - kPerson;
-      if (gap_next >= 0.0) robot = next;
-      min_gap = std::min(min_gap, std::hypot(robot.x - (kX0 + kVx * tt), robot.y - person_y) - kRobot - kPerson);
-    }
+    const auto walker = [&](double tt) { return Point2{kX0 + kVx * tt, person_y}; };
+    min_gap = std::min(min_gap, StepBesideAWalker(&robot, vel, t, walker, kRobot, kPerson));
     if (kX0 + kVx * t > robot.x + 3.0) break;  // he has passed
   }
   return min_gap;
@@ -551,97 +493,6 @@ TEST(MovingObstacleTracker, AFasterWalkerInTheDeadAngleIsPredictedUntilHeCatches
     contacts_forgetful += RunOvertakenInTheDeadAngle(forgetful, person_y) < 0.01;
   }
   EXPECT_GT(contacts_forgetful, 0);
-}
-
-// imvs_office session 7 (36fe043): 6 of 12 contacts were at the corridor's 1 m doors through which a walker paces
-// (Kofi Annan, north door; Amelie Mauresmo, south door) while the robot went through the same door. In a door there is
-// no room to step out of his lane. Closed loop: corridor y in [-1.25, 1.25], its north wall with a 1 m door at
-// x in [-0.5, 0.5] into a room up to y = 4.5; the walker paces x = 0 between (0, -0.4) and (0, 3.5) at 0.8 m/s with
-// 3 s pauses, starting at phase `phase` [s]; the robot goes from (-2.5, -0.6) to (0.8, 3.2) in the room. Returns the
-// smallest gap [m] and whether it arrived within 40 s.
-struct DoorRun {
-  double min_gap = std::numeric_limits<double>::infinity();
-  bool arrived = false;
-};
-
-Point2 Pacer(double t) {
-  const double y0 = -0.4, y1 = 3.5, v = 0.8, pause = 3.0, walk = (y1 - y0) / v, cycle = 2 * (walk + pause);
-  double u = std::fmod(t, cycle);
-  if (u < pause) return {0.0, y0};
-  u -= pause;
-  if (u < walk) return {0.0, y0 + v * u};
-  u -= walk;
-  if (u < pause) return {0.0, y1};
-  u -= pause;
-  return {0.0, y1 - v * u};
-}
-
-DoorRun RunDoor(double phase) {
-  const double kRobot = 0.18, kPerson = 0.22;
-  const GridGeometry g = Grid5cm(-4.0, -1.5, 120, 130);
-  const std::vector<Segment> walls = {{-9.0, -1.25, 9.0, -1.25}, {-9.0, 1.25, -0.5, 1.25}, {0.5, 1.25, 9.0, 1.25},
-                                      {-3.0, 1.25, -3.0, 4.5},   {3.0, 1.25, 3.0, 4.5},   {-3.0, 4.5, 3.0, 4.5}};
-  std::vector<Point2> plan;
-  for (double x = -2.5; x < 0.0; x += 0.1) plan.push_back({x, -0.6 + 0.6 * (x + 2.5) / 2.5});
-  for (double y = 0.0; y <= 2.5; y += 0.1) plan.push_back({0.0, y});
-  for (double f = 0.1; f <= 1.0; f += 0.1) plan.push_back({0.8 * f, 2.5 + 0.7 * f});
-  DwaPlanner dwa{DwaConfig()};
-  MovingObstacleTracker tracker;
-  Pose2 robot{-2.5, -0.6, 0.0};
-  Velocity vel;
-  DoorRun run;
-  for (int k = 0; k < 400; ++k) {
-    const double t = 0.1 * k;
-    const Point2 pp = Pacer(phase + t);
-    std::vector<Point2> scan = Scan({robot.x, robot.y}, {{pp.x, pp.y, kPerson}}, walls);
-    CostGrid grid;
-    grid.Reset(g, kFree);
-    for (const Segment& w : walls) {
-      const int n = static_cast<int>(std::ceil(std::hypot(w.x1 - w.x0, w.y1 - w.y0) / 0.02));
-      for (int i = 0; i <= n; ++i) {
-        int mx, my;
-        if (g.WorldToMap(w.x0 + (w.x1 - w.x0) * i / n, w.y0 + (w.y1 - w.y0) * i / n, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
-      }
-    }
-    for (const Point2& p : scan) {
-      int mx, my;
-      if (std::isfinite(p.x) && g.WorldToMap(p.x, p.y, &mx, &my)) grid.cost[g.Index(mx, my)] = kLethal;
-    }
-    Inflate(InflationConfig(), &grid);
-    tracker.Update(t, {robot.x, robot.y}, scan);
-    dwa.SetMovers(tracker.Movers());
-    const DwaResult r = dwa.ComputeVelocity(grid, robot, vel, plan, M_PI / 2);
-    if (r.goal_reached) {
-      run.arrived = true;
-      break;
-    }
-    vel = r.ok ? r.cmd : Velocity();
-    for (int s = 0; s < 10; ++s) {
-      const double dt = 0.01;
-      const Point2 q = Pacer(phase + t + s * dt);
-      const Pose2 next = Step(robot, vel, dt);
-      if (std::hypot(next.x - q.x, next.y - q.y) - kRobot - kPerson >= 0.0) robot = next;
-      run.min_gap = std::min(run.min_gap, std::hypot(robot.x - q.x, robot.y - q.y) - kRobot - kPerson);
-    }
-  }
-  return run;
-}
-
-// Known failure, kept as the reproduction of the dominant imvs_office contact (enable once fixed): on d517253 6 of the
-// 16 phases end in contact (min gaps -0.22 to -0.05 m). Phase 7: the robot steps aside beside the door while he walks
-// out into the corridor, then heads through the door while he pauses at its corridor end (a static obstacle for 3 s),
-// and he steps off north behind it at 0.8 m/s, faster than the robot, in the door where there is no room to yield.
-// Rejecting arcs whose end a mover reaches within evade_horizon made it worse (9 of 16).
-TEST(MovingObstacleTracker, DISABLED_ThroughADoorAWalkerPacesTheRobotIsNotWalkedInto) {
-  int contacts = 0, arrived = 0, runs = 0;
-  for (double phase = 0.0; phase < 16.0; phase += 1.0) {
-    const DoorRun run = RunDoor(phase);
-    ++runs;
-    contacts += run.min_gap < 0.01;
-    arrived += run.arrived;
-  }
-  EXPECT_EQ(contacts, 0);
-  EXPECT_EQ(arrived, runs);
 }
 
 TEST(MovingObstacleTracker, ABumperContactWhereAMoverIsIsNotAnObstacle) {

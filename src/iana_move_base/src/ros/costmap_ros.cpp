@@ -1,5 +1,7 @@
 #include "costmap_ros.h"
 
+#include "iana_move_base/costmap/map_check.h"
+
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2/LinearMath/Transform.h>
 #include <tf2/utils.h>
@@ -80,14 +82,10 @@ CostmapRos::CostmapRos(const std::string& name, ros::NodeHandle& nh, ros::NodeHa
 
 void CostmapRos::OnMap(const nav_msgs::OccupancyGrid::ConstPtr& map) {
   const nav_msgs::MapMetaData& info = map->info;
-  if (info.width == 0 || info.height == 0 || !(info.resolution > 0.0) ||
-      map->data.size() != static_cast<size_t>(info.width) * info.height) {
-    ROS_ERROR("%s: ignoring malformed map (%ux%u at %.3f m, %zu cells)", name_.c_str(), info.width, info.height,
-              info.resolution, map->data.size());
-    return;
-  }
-  if (std::fabs(tf2::getYaw(info.origin.orientation)) > 1e-3) {
-    ROS_ERROR("%s: rotated map origins are not supported; ignoring the map", name_.c_str());
+  const std::string bad = CheckMapInfo(info.width, info.height, info.resolution, map->data.size(),
+                                       tf2::getYaw(info.origin.orientation));
+  if (!bad.empty()) {
+    ROS_ERROR("%s: ignoring the map: %s", name_.c_str(), bad.c_str());
     return;
   }
   if (!map->header.frame_id.empty() && map->header.frame_id != global_frame_) {

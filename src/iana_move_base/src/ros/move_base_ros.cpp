@@ -60,6 +60,7 @@ DwaConfig ReadDwaConfig(ros::NodeHandle& pnh, double controller_frequency) {
   p.param("xy_goal_tolerance", c.xy_goal_tolerance, c.xy_goal_tolerance);
   p.param("yaw_goal_tolerance", c.yaw_goal_tolerance, c.yaw_goal_tolerance);
   p.param("trans_stopped_vel", c.stopped_vel_trans, c.stopped_vel_trans);
+  p.param("rot_stopped_vel", c.stopped_vel_rot, c.stopped_vel_rot);
   p.param("mover_clearance", c.mover_clearance, c.mover_clearance);
   p.param("mover_horizon", c.mover_horizon, c.mover_horizon);
   p.param("mover_comfort", c.mover_comfort, c.mover_comfort);
@@ -69,6 +70,11 @@ DwaConfig ReadDwaConfig(ros::NodeHandle& pnh, double controller_frequency) {
   if (!(c.evade_vel_x >= 0.0)) {
     ROS_WARN("DWAPlannerROS/evade_vel_x must be >= 0 (a speed); using 0 (no reversing)");
     c.evade_vel_x = 0.0;
+  }
+  if (!(c.stopped_vel_rot > 0.0 && std::isfinite(c.stopped_vel_rot))) {
+    // 0 would wait for an odometry reading of exactly 0 rad/s, i.e. possibly forever.
+    ROS_ERROR("DWAPlannerROS/rot_stopped_vel must be a finite speed > 0 rad/s (got %f); using 0.1", c.stopped_vel_rot);
+    c.stopped_vel_rot = 0.1;
   }
   if (c.min_vel_x < 0.0) {
     ROS_WARN("DWAPlannerROS/min_vel_x < 0: reversing is blind for IANA's sensors; clamping to 0");

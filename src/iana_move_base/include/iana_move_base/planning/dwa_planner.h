@@ -38,6 +38,10 @@ struct DwaConfig {
   double xy_goal_tolerance = 0.08;    // [m]
   double yaw_goal_tolerance = 0.15;   // [rad]
   double stopped_vel_trans = 0.05;    // [m/s] slower counts as stopped (before turning to the goal yaw)
+  // [rad/s] the goal counts as reached only once the in-place turn is slower than this inside the yaw tolerance:
+  // success declared while still turning let the robot turn on (braking, pose latency) and end 0.19-0.22 rad
+  // off in three session-7 goals (tolerance 0.15 rad).
+  double stopped_vel_rot = 0.1;
   // Moving obstacles (SetMovers), predicted at constant velocity. An arc is rejected if the robot's disc
   // (robot_radius) comes within mover_clearance of a mover's disc at the same time within sim_time. The arc's
   // end is also scored against each mover's lane, the stretch it will walk within mover_horizon: mover_scale
