@@ -33,6 +33,11 @@ selection:
                                  # entered is finished before a corridor frontier up to 3 m nearer; imvs_office left
                                  # corners of entered rooms for the end of most session-7 runs. Not for window
                                  # frontiers (with it, one run spent 90 s and 2 bumper presses at a room's south glass)
+  window_approach_penalty: 3.0   # per m of a window goal's straight line from the robot that runs within
+                                 # glass_approach_distance of the unknown (the glass): window goals one after another
+                                 # along imvs_office's south glass took the robot through the desk-to-glass strips and
+                                 # into the glass (6 of 9 contacts of one session-8 run); the next one is reached from
+                                 # elsewhere instead (0: off)
 complete_confirmations: 5       # updates (1 s each) without a frontier before COMPLETE: spans two 2 s SLAM map updates
 max_goal_failures: 2             # failures of one goal area (blacklist_radius) before it is given up for the run
 max_goal_cost: 99                # move_base global costmap value (0..100): 99 inscribed, 100 lethal; no goal there
@@ -80,6 +85,8 @@ last_look: true                  # before COMPLETE, frontiers the seen-through r
 door_clearance: 0.65             # m: gaps narrower than 1.3 m between occupied cells are doors that split the free space
                                  # into rooms (room_bonus); offline on a session-7 imvs_office map: 10 rooms + the
                                  # corridor (two rooms with wider openings join it); 0.55 joined every room through its door
+glass_approach_distance: 0.9     # m from the solid unknown (selection/window_approach_penalty): window goals keep 0.6 m
+                                 # (window_unknown_clearance), so a line between two of them along the glass lies within
 resume_memory: 600.0             # s: an exploration preempted (the controller reads a door sign) and resumed within
                                  # this time keeps its visited/given-up areas and viewpoints (full-stack run 7: 25
                                  # restarts, each revisiting the window frontiers); 0: always start afresh

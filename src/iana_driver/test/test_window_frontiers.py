@@ -156,3 +156,32 @@ def test_the_explorer_measures_from_its_first_pose():
     ex.update(office(), (6.0, 1.0, 0.0), 1.0)
     assert ex.start == (7.0, 1.0)
 
+
+
+def test_a_window_goal_along_the_glass_costs_more_than_one_reached_from_the_room():
+    import pytest
+    from iana_driver.frontiers import mark_glass_approaches
+    from iana_driver.selection import SelectionConfig, select_frontier
+    d = np.zeros((80, 160), dtype=np.int16)       # 8 m x 4 m at 0.05 m
+    d[-1, :] = d[:, 0] = d[:, -1] = 100
+    d[:10, :] = -1                                # 0.5 m unknown band along the south: the glass
+    g = Grid(d, 0.05)
+
+    class W:
+        def __init__(self, goal):
+            self.goal, self.window, self.path_distance, self.size, self.glass_approach = goal, True, 0.0, 1.0, 0.0
+    robot = (1.0, 1.0)                            # at a window goal, 0.5 m from the band
+    along, across = W((5.0, 1.0)), W((4.0, 1.0))
+    across_robot = (4.0, 3.5)
+    mark_glass_approaches(g, [along], robot, 0.9)
+    mark_glass_approaches(g, [across], across_robot, 0.9)
+    assert along.glass_approach == pytest.approx(4.0, abs=0.15)   # the whole 4 m line runs 0.5 m from the band
+    assert across.glass_approach < 0.5                            # only its end, from the room
+    plain = W((5.0, 1.0))
+    mark_glass_approaches(g, [plain], robot, 0.0)
+    assert plain.glass_approach == 0.0                            # clearance 0: off
+    along.path_distance, far = 4.0, W((3.0, 3.0))
+    far.path_distance, far.glass_approach = 6.0, 0.0
+    cfg = SelectionConfig(heading_weight=0.0, gain_weight=0.0, window_approach_penalty=3.0)
+    assert select_frontier(cfg, [along, far], (1.0, 1.0, 0.0)) is far
+    assert select_frontier(SelectionConfig(heading_weight=0.0, gain_weight=0.0), [along, far], (1.0, 1.0, 0.0)) is along

@@ -16,8 +16,8 @@ import random
 import numpy as np
 from dataclasses import dataclass, field
 
-from iana_driver.frontiers import (blocked_by_costmap, detect_frontiers, keep_window_goals_clear, mark_window_frontiers,
-                                   solid_unknown)
+from iana_driver.frontiers import (blocked_by_costmap, detect_frontiers, keep_window_goals_clear,
+                                   mark_glass_approaches, mark_window_frontiers, solid_unknown)
 from iana_driver.grid import dilate
 from iana_driver.rooms import mark_room_frontiers
 from iana_driver.selection import Blacklist, SelectionConfig, is_current, select_frontier
@@ -62,6 +62,7 @@ class FrontierExplorerConfig:
     window_radius: float = 1.5        # m around its centroid in which the unknown inside that box is counted
     window_room_area: float = 3.0     # m^2: less unknown than this there, and it is a window (selection penalty)
     door_clearance: float = 0.65      # m: gaps narrower than twice this are doors between rooms (selection.room_bonus)
+    glass_approach_distance: float = 0.9  # m from the unknown within which a window goal's approach runs along the glass
     resume_memory: float = 600.0      # s: an exploration preempted less long ago resumes with its memory (0: never)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
 
@@ -72,7 +73,8 @@ class FrontierExplorerConfig:
                   "stuck_radius", "seen_range", "seen_delay", "trail_spacing", "goal_reached_radius",
                   "goal_unknown_clearance", "window_unknown_clearance", "goal_clearance", "bump_escape_duration", "look_around_growth", "look_around_duration",
                   "probe_reached_radius",
-                  "window_margin", "window_radius", "window_room_area", "door_clearance", "resume_memory"):
+                  "window_margin", "window_radius", "window_room_area", "door_clearance", "resume_memory",
+                  "glass_approach_distance"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -278,6 +280,8 @@ class FrontierExplorer:
     def _mark_room(self, grid, frontiers, pose):
         if self.cfg.selection.room_bonus > 0 and frontiers:
             mark_room_frontiers(grid, frontiers, pose[:2], self.cfg.occupied_threshold, self.cfg.door_clearance)
+        if self.cfg.selection.window_approach_penalty > 0 and frontiers:
+            mark_glass_approaches(grid, frontiers, pose[:2], self.cfg.glass_approach_distance)
 
     def _window_goals_clear(self, grid, frontiers, reach, blocked):
         if self.cfg.window_unknown_clearance <= self.cfg.goal_unknown_clearance:

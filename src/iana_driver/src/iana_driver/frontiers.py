@@ -11,6 +11,7 @@ import math
 from collections import deque
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from iana_driver.grid import dilate, standable_mask
@@ -29,6 +30,8 @@ class Frontier:
     size: float = 0.0           # m, number of cells * resolution (the frontier's length)
     window: bool = False        # looks out of the building (see mark_window_frontiers): visited last
     in_room: bool = False       # its goal lies in the robot's room (rooms.mark_room_frontiers): finished first
+    glass_approach: float = 0.0  # m of the straight line robot -> goal near the unknown, window frontiers only
+                                 # (mark_glass_approaches)
 
 
 @dataclass
@@ -372,3 +375,28 @@ def keep_window_goals_clear(grid, frontiers, reach, blocked, clearance, goal_sea
             f.goal_cell, f.goal, f.path_distance = best, grid.to_world(*best), float(reach.distance[best]) * res
         kept.append(f)
     return kept
+
+
+def mark_glass_approaches(grid, frontiers, robot_xy, clearance):
+    """Sets f.glass_approach of each window frontier: the length (m) of the straight line from the robot to its goal
+    that lies within clearance m of the solid unknown (the glass; SLAM leaves the band along it unknown).
+
+    Window goals one after another along imvs_office's south glass took the robot through the strips between the
+    desks and the glass, where move_base left the goals' line towards the glass, which is in no costmap (session 8:
+    6 of one run's 9 contacts, all between window goals 0.6-1.2 m from the glass)."""
+    windows = [f for f in frontiers if f.window]
+    if not windows or clearance <= 0 or robot_xy is None:
+        return
+    far_from_unknown = (~solid_unknown(grid.unknown_mask())).astype(np.uint8)
+    distance = cv2.distanceTransform(far_from_unknown, cv2.DIST_L2, 5) * grid.resolution
+    step = grid.resolution
+    for f in windows:
+        length = math.hypot(f.goal[0] - robot_xy[0], f.goal[1] - robot_xy[1])
+        n = max(1, int(length / step))
+        near = 0
+        for i in range(n + 1):
+            u = i / n
+            cell = grid.to_cell(robot_xy[0] + u * (f.goal[0] - robot_xy[0]), robot_xy[1] + u * (f.goal[1] - robot_xy[1]))
+            if cell is not None and distance[cell] < clearance:
+                near += 1
+        f.glass_approach = near * length / (n + 1)

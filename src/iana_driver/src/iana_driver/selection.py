@@ -4,6 +4,8 @@ cost = distance_weight * path_distance [m]
        - gain_weight * size [m of frontier, a proxy for the unknown area seen on arrival]
        + heading_weight * |heading change to the goal| [rad]
        + window_penalty if the frontier looks out of the building (frontiers.mark_window_frontiers)
+       + window_approach_penalty * the straight line's length near the glass [m] (window frontiers only,
+         frontiers.mark_glass_approaches): the next window goal is not the one along the glass
        + start_weight * straight distance from the frontier's goal to the start [m]
        - room_bonus if the frontier's goal lies in the robot's room (rooms.py: no door between them) and it is
          no window frontier (the strips between desks and the glass stay last: with the bonus one imvs_office
@@ -30,12 +32,13 @@ class SelectionConfig:
     window_penalty: float = 10.0    # cost units added to a window frontier: rooms within 10 m come first
     start_weight: float = 0.0       # 1/m of the goal's distance from the start: areas near it are finished first
     room_bonus: float = 0.0         # cost units taken off a frontier in the robot's room: a room is finished first
+    window_approach_penalty: float = 0.0  # 1/m of a window goal's straight approach near the glass
 
     def validate(self):
         if self.strategy not in STRATEGIES:
             raise ValueError("strategy must be one of %s, not %r" % (", ".join(STRATEGIES), self.strategy))
         for k in ("distance_weight", "gain_weight", "heading_weight", "hysteresis_bonus", "same_goal_radius",
-                  "window_penalty", "start_weight", "room_bonus"):
+                  "window_penalty", "start_weight", "room_bonus", "window_approach_penalty"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError("%s must be finite and >= 0" % k)
@@ -53,6 +56,7 @@ def frontier_cost(cfg, frontier, robot_pose, start=None):
     c = (cfg.distance_weight * frontier.path_distance - cfg.gain_weight * frontier.size
          + cfg.heading_weight * heading_change(robot_pose, frontier.goal)
          + (cfg.window_penalty if getattr(frontier, "window", False) else 0.0)
+         + cfg.window_approach_penalty * getattr(frontier, "glass_approach", 0.0)
          - (cfg.room_bonus if getattr(frontier, "in_room", False) and not getattr(frontier, "window", False)
             else 0.0))
     if start is not None:
