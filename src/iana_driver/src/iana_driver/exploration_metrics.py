@@ -23,13 +23,18 @@ class CoverageMeter:
         self.area = rows.size * truth.resolution ** 2      # m^2 of reachable free ground truth
         self._beside_wall = None
 
-    def known_free(self, explored):
-        """Boolean per reachable truth cell (in np.nonzero(mask) order): free in explored."""
+    def _explored_values(self, explored):
+        """explored's value per reachable truth cell (in np.nonzero(mask) order); -1 (unknown) outside it."""
         ec = np.floor((self._xs - explored.origin_x) / explored.resolution).astype(int)
         er = np.floor((self._ys - explored.origin_y) / explored.resolution).astype(int)
         inside = (er >= 0) & (er < explored.height) & (ec >= 0) & (ec < explored.width)
         values = np.full(self._xs.size, -1, dtype=np.int16)
         values[inside] = explored.data[er[inside], ec[inside]]
+        return values
+
+    def known_free(self, explored):
+        """Boolean per reachable truth cell (in np.nonzero(mask) order): free in explored."""
+        values = self._explored_values(explored)
         return (values >= 0) & (values < self.occupied_threshold)
 
     def coverage(self, explored):
@@ -48,12 +53,7 @@ class CoverageMeter:
 
     def known_occupied(self, explored):
         """Boolean per reachable truth cell: occupied in explored."""
-        ec = np.floor((self._xs - explored.origin_x) / explored.resolution).astype(int)
-        er = np.floor((self._ys - explored.origin_y) / explored.resolution).astype(int)
-        inside = (er >= 0) & (er < explored.height) & (ec >= 0) & (ec < explored.width)
-        values = np.full(self._xs.size, -1, dtype=np.int16)
-        values[inside] = explored.data[er[inside], ec[inside]]
-        return values >= self.occupied_threshold
+        return self._explored_values(explored) >= self.occupied_threshold
 
     def coverage_wall_tolerant(self, explored):
         """Like coverage, but a truth free cell beside a true obstacle (8-neighbour) that explored marks occupied
